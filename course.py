@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""Set up and run the course from a fresh machine that has only Python.
+
+    python3 course.py lab          # install (first time), open the course in JupyterLab
+    python3 course.py test         # install (first time), run every test (pytest + nbval)
+    python3 course.py grade [...]  # install (first time), grade submissions (default: submissions/)
+    python3 course.py setup        # install only
+
+Everything goes into ``.venv`` beside this file; the install is redone only
+when ``pyproject.toml`` changes.  On Linux, when run as root with apt-get at
+hand, set-up also installs bubblewrap, the sandbox the autograder runs
+student code in (without it the autograder falls back to rlimits and says so).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import subprocess
+import sys
+import venv
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent
+VENV = ROOT / ".venv"
+BIN = VENV / ("Scripts" if os.name == "nt" else "bin")
+PY = BIN / ("python.exe" if os.name == "nt" else "python")
+
+# The test command (the README's): library, autograder and exercise tests,
+# then strict nbval over lectures and solutions, lax nbval over the blank exercises.
+TEST_RUNS = [
+    ["-m", "pytest", "tests"],
+    ["-m", "pytest", "--nbval", "--nbval-sanitize-with", "tests/nbval_sanitize.cfg",
+     "--nbval-current-env", "-p", "no:cacheprovider", "lectures", "solutions"],
+    ["-m", "pytest", "--nbval-lax", "--nbval-current-env", "-p", "no:cacheprovider", "exercises"],
+]
+
+
+def say(msg):
+    print(f"[course] {msg}", flush=True)
+
+
+def run(cmd, **kw):
+    say(" ".join(str(c) for c in cmd))
+    return subprocess.call([str(c) for c in cmd], cwd=ROOT, **kw)
+
+
+def ensure_bwrap():
+    if not sys.platform.startswith("linux") or shutil.which("bwrap"):
+        return
+    if os.geteuid() != 0 or not shutil.which("apt-get"):
+        say("bubblewrap (bwrap) is missing: the autograder will use its rlimit fallback. "
+            "Install the 'bubblewrap' package for the full sandbox.")
+        return
+    say("installing bubblewrap (the autograder's sandbox)")
+    env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
+    if run(["apt-get", "install", "-y", "-qq", "bubblewrap"], env=env) != 0:
+        run(["apt-get", "update", "-qq"], env=env)
+        if run(["apt-get", "install", "-y", "-qq", "bubblewrap"], env=env) != 0:
+            say("could not install bubblewrap; the autograder will use its rlimit fallback")
+
+
+def setup():
+    if not PY.exists():
+        say(f"creating {VENV.name}/")
+        venv.EnvBuilder(with_pip=True).create(VENV)
+    digest = hashlib.sha256((ROOT / "pyproject.toml").read_bytes()).hexdigest()[:16]
+    stamp = VENV / f".installed-{digest}"
+    if not stamp.exists():
+        say("installing the course (numpy, sympy, matplotlib, jupyterlab, nbval, pytest, ...)")
+        if run([PY, "-m", "pip", "install", "-q", "--disable-pip-version-check", "-e", ".[course]"]) != 0:
+            sys.exit("[course] pip install failed")
+        for old in VENV.glob(".installed-*"):
+            old.unlink()
+        stamp.touch()
+    ensure_bwrap()
+
+
+def main(argv):
+    command = argv[0] if argv else "help"
+    if command in ("help", "-h", "--help"):
+        print(__doc__)
+        return 0
+    if command not in ("setup", "lab", "test", "grade"):
+        print(f"unknown command {command!r}\n{__doc__}", file=sys.stderr)
+        return 2
+    setup()
+    env = dict(os.environ, MPLBACKEND=os.environ.get("MPLBACKEND", "Agg") if command == "test" else
+               os.environ.get("MPLBACKEND", ""))
+    if not env["MPLBACKEND"]:
+        del env["MPLBACKEND"]
+    if command == "lab":
+        return run([PY, "-m", "jupyter", "lab", "lectures/01_homogeneous_coordinates.ipynb", *argv[1:]])
+    if command == "grade":
+        return run([PY, "-m", "autograder", *(argv[1:] or sorted(str(p) for p in
+                                                                 (ROOT / "submissions").glob("*.*")))])
+    if command == "test":
+        status = 0
+        for args in TEST_RUNS:
+            code = run([PY, *args, *argv[1:]], env=env)
+            # 5 = nothing collected (a folder still without notebooks): not a failure of what exists
+            status = status or (0 if code == 5 else code)
+        say("all tests passed" if status == 0 else f"tests FAILED (exit {status})")
+        return status
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,96 @@
+"""One implementation, three kinds of input.
+
+Every transform in kinelib is written once, as a table of entries built from
+``cos``, ``sin`` and the arguments.  This module turns such a table into
+
+- a ``(4, 4)`` float array when every argument is a number,
+- a ``(N, 4, 4)`` stack when some argument is a numpy array of shape ``(N,)``,
+- a ``sympy.Matrix`` when some argument is a sympy expression.
+
+sympy is imported only when a sympy object is actually passed in, so that
+``import kinelib`` stays as cheap as ``import numpy``.
+"""
+
+from __future__ import annotations
+
+import numbers
+
+import numpy as np
+
+
+def is_symbolic(*values) -> bool:
+    """True when any value is a sympy object (checked without importing sympy)."""
+    for v in values:
+        module = type(v).__module__ or ""
+        if module.startswith("sympy"):
+            return True
+        if isinstance(v, (list, tuple)) and is_symbolic(*v):
+            return True
+    return False
+
+
+def check_scalar_or_batch(name: str, value):
+    """Return ``value`` as a float or a 1-D float array, or raise naming ``name``.
+
+    sympy expressions are passed through untouched.
+    """
+    if is_symbolic(value):
+        return value
+    if isinstance(value, bool):
+        raise TypeError(f"{name} must be a number, not a bool")
+    if isinstance(value, numbers.Real):
+        return float(value)
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(
+            f"{name} must be a number, an array of shape (N,) or a sympy expression, "
+            f"not {type(value).__name__}"
+        ) from None
+    if arr.ndim > 1:
+        raise ValueError(f"{name} must be a number or an array of shape (N,), got shape {arr.shape}")
+    return arr if arr.ndim == 1 else float(arr)
+
+
+def trig(theta):
+    """``(cos θ, sin θ)`` with sympy's functions for symbols, numpy's otherwise."""
+    if is_symbolic(theta):
+        import sympy
+
+        return sympy.cos(theta), sympy.sin(theta)
+    return np.cos(theta), np.sin(theta)
+
+
+def build(rows, *args):
+    """Assemble a matrix from ``rows`` (nested lists of entries).
+
+    ``args`` are the original arguments, used to decide the output kind.
+    Scalar entries broadcast against array entries, so ``rot_z(np.zeros(5))``
+    gets ones on its diagonal in all five matrices.
+    """
+    if is_symbolic(*args) or is_symbolic(*[e for row in rows for e in row]):
+        import sympy
+
+        return sympy.Matrix(rows)
+    n_rows, n_cols = len(rows), len(rows[0])
+    batch = ()
+    for row in rows:
+        for entry in row:
+            shape = np.shape(entry)
+            if shape:
+                if batch and shape != batch:
+                    raise ValueError(f"batched arguments disagree in shape: {batch} vs {shape}")
+                batch = shape
+    out = np.empty(batch + (n_rows, n_cols), dtype=float)
+    for i, row in enumerate(rows):
+        for j, entry in enumerate(row):
+            out[..., i, j] = entry
+    return out
+
+
+def matmul(*matrices):
+    """Left-to-right product that works for arrays, stacks and sympy matrices."""
+    result = matrices[0]
+    for m in matrices[1:]:
+        result = result @ m
+    return result

@@ -1,0 +1,230 @@
+"""The course's robots as kinematic trees, with their sources.
+
+Every number here is copied from ``shared/reference/robots.md``, which cites:
+
+- Cozmo: cozmo-tools, ``cozmo_fsm/cozmo_kin.py`` (newest version,
+  2023-02-18), frames in the tree-friendly DH form of ``cozmo_fsm/kine.py``;
+  the lift's height/angle relation from the Cozmo SDK (``cozmo/robot.py``).
+- Calliope: Tekkotsu, ``project/ms/config/Calliope5KP.kin`` (θ, d, α, r;
+  degrees converted to radians here).
+- Planar arms: the lecture's 1-, 2- and 3-link arms, lengths chosen by the caller.
+- AIBO and Chiara: chain *structure* only (the lecture's diagrams); no public
+  source for their geometry is in the course's references, so none is invented.
+
+Examples
+--------
+>>> import numpy as np
+>>> T = cozmo().transform("shoulder", "base")
+>>> np.round(T[:3, 3], 9)
+array([-39.,   0.,  21.])
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .tree import KinematicTree
+
+__all__ = [
+    "cozmo", "calliope", "planar_arm",
+    "COZMO_LIFT_ARM", "COZMO_LIFT_PIVOT_HEIGHT", "COZMO_LIFT_HEIGHT_RANGE",
+    "cozmo_lift_angle", "cozmo_lift_height",
+    "CHAIN_STRUCTURES",
+]
+
+deg = math.radians
+
+# Cozmo SDK, cozmo/robot.py (reference/robots.md, "Lift, from the Cozmo SDK").
+COZMO_LIFT_ARM = 66.0
+COZMO_LIFT_PIVOT_HEIGHT = 45.0
+COZMO_LIFT_HEIGHT_RANGE = (32.0, 92.0)
+# cozmo-tools, cozmo_fsm/cozmo_kin.py constants.
+COZMO_WHEELBASE = 45.0
+COZMO_FRONT_WHEEL_DIAMETER = 52.0
+COZMO_HOOK_SPACING = 35.0
+COZMO_COR_OFFSET_MOTION_MODEL = -19.7  # the motion model's; the cor frame uses -19.0
+
+
+def cozmo_lift_angle(height):
+    """Shoulder angle for a lift height (mm): ``asin((h − 45) / 66)``, the SDK's formula.
+
+    The SDK's heights are measured from a point 24 mm above cozmo-tools'
+    shoulder frame (``reference/robots.md``, "Known inconsistency"); this
+    function uses the SDK's numbers as they are.
+
+    Examples
+    --------
+    >>> round(cozmo_lift_angle(32), 5), round(cozmo_lift_angle(92), 5)
+    (-0.19827, 0.79252)
+    """
+    h = np.asarray(height, dtype=float)
+    lo, hi = COZMO_LIFT_HEIGHT_RANGE
+    if np.any((h < lo - 1e-9) | (h > hi + 1e-9)):
+        raise ValueError(f"lift height must be within {lo:g} .. {hi:g} mm, got {height}")
+    out = np.arcsin(np.clip((h - COZMO_LIFT_PIVOT_HEIGHT) / COZMO_LIFT_ARM, -1, 1))
+    return float(out) if out.ndim == 0 else out
+
+
+def cozmo_lift_height(angle):
+    """Lift height (mm) for a shoulder angle: ``45 + 66 sin(q)``, the inverse of :func:`cozmo_lift_angle`."""
+    out = COZMO_LIFT_PIVOT_HEIGHT + COZMO_LIFT_ARM * np.sin(np.asarray(angle, dtype=float))
+    return float(out) if np.ndim(out) == 0 else out
+
+
+def cozmo() -> KinematicTree:
+    """Cozmo, after cozmo-tools' ``cozmo_fsm/cozmo_kin.py`` (2023-02-18).
+
+    Base frame on the floor below the centre of the front axle, x forward,
+    y left, z up.  Joints: ``shoulder`` (the lift), ``head``, and the planar
+    ``world`` pose; ``lift_attach`` follows the shoulder with gain −1 so the
+    four-bar keeps the lift level.  Limits: shoulder asin(−13/66) ..
+    asin(47/66) (the SDK's lift heights 32 .. 92 mm), head −25° .. 44.5°.
+
+    Not modelled, because no source gives them (``reference/robots.md``): the
+    cliff detector, the IR headlight, the lift's bottom edge and the wheel
+    centres beyond the axles.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> robot = cozmo()
+    >>> np.round(robot.position("head"), 9)
+    array([-10.,   0.,  35.])
+    """
+    t = KinematicTree("Cozmo", source="cozmo-tools cozmo_fsm/cozmo_kin.py (2023-02-18); Cozmo SDK cozmo/robot.py")
+    t.add_frame("base", description="on the floor below the centre of the front axle")
+    t.add_frame("world", "base", "world",
+                description="the world frame; q = the robot's (x, y, heading) in the world, from localisation")
+    t.add_frame("cor", "base", r=-19.0, description="centre of rotation")
+    t.add_frame("front_axle", "base", d=26.0, alpha=math.pi / 2, description="front axle")
+    t.add_frame("back_axle", "base", r=-46.0, alpha=math.pi / 2, description="back axle")
+    t.add_frame("shoulder", "base", "revolute", d=21.0, r=-39.0, alpha=math.pi / 2,
+                limits=(math.asin(-13 / 66), math.asin(47 / 66)),
+                description="lift joint; the SDK's lift height h gives q = asin((h − 45)/66)")
+    t.add_frame("lift_attach", "shoulder", "revolute", r=66.0, follows="shoulder", gain=-1.0,
+                description="distal end of the four-bar; q = −q_shoulder keeps the lift level")
+    t.add_frame("head", "base", "revolute", d=35.0, r=-10.0, alpha=math.pi / 2,
+                limits=(deg(-25.0), deg(44.5)), description="head joint")
+    t.add_frame("camera_dummy", "head", theta=-math.pi / 2, r=7.5, alpha=-math.pi / 2,
+                description="intermediate frame on the way to the camera")
+    t.add_frame("camera", "camera_dummy", d=15.0, theta=-math.pi / 2,
+                description="camera: x right, y down, z forward (out of the lens)")
+    return t
+
+
+def calliope() -> KinematicTree:
+    """Calliope5KP, after Tekkotsu's ``project/ms/config/Calliope5KP.kin``.
+
+    The .kin file lists θ, d, α, r per joint with a ``qOffset`` and min/max;
+    the two frames it leaves unnamed are called ``axle`` and ``camera_mount``
+    here.  Limits are on q itself; the wheels' −100 .. 100 are the .kin
+    file's numbers for continuous wheels.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> robot = calliope()
+    >>> robot.parent("GripperFrame")
+    'ARM:wristrot'
+    """
+    t = KinematicTree("Calliope5KP", source="Tekkotsu project/ms/config/Calliope5KP.kin")
+
+    def add(name, parent, kind, theta, d, alpha, r, q_offset=0.0, limits=None, description=""):
+        if limits is not None:
+            limits = (deg(limits[0]), deg(limits[1])) if kind == "revolute" and name[:5] != "WHEEL" else limits
+        t.add_frame(name, parent, kind, theta=deg(theta), d=d, alpha=deg(alpha), r=r,
+                    q_offset=deg(q_offset), limits=limits, description=description)
+
+    t.add_frame("BaseFrame", description="centre of the axle")
+    add("axle", "BaseFrame", "fixed", 0, 30, -90, 0, description="unnamed in the .kin file")
+    add("WHEEL:L", "axle", "revolute", 0, 130.5, 0, 0, limits=(-100, 100))
+    add("WHEEL:R", "axle", "revolute", 0, -130.5, 0, 0, limits=(-100, 100))
+    add("NECK:pan", "BaseFrame", "revolute", 0, 618.774, 0, 32.685, limits=(-150, 150))
+    add("NECK:tilt", "NECK:pan", "revolute", 0, 62, 90, 0, limits=(-150, 150))
+    add("camera_mount", "NECK:tilt", "fixed", 90, 0, 90, 52.311, description="unnamed in the .kin file")
+    add("CameraFrame", "camera_mount", "fixed", 90, 27.569, 0, 0)
+    add("ARM:base", "BaseFrame", "revolute", -45.613, 134.345, 0, 139.95, q_offset=50.613,
+        limits=(-150, 75))
+    add("ARM:shoulder", "ARM:base", "revolute", 0, 0, 90, 102.327, limits=(-57, 150))
+    add("ARM:elbow", "ARM:shoulder", "revolute", 0, 0, 0, 146.45, limits=(-150, 150))
+    add("ARM:wrist", "ARM:elbow", "revolute", 0, 0, 0, 122.19, limits=(-124, 135))
+    add("ARM:wristrot", "ARM:wrist", "revolute", -90, 1.376, -90, 22.5, limits=(-150, 150))
+    add("GripperFrame", "ARM:wristrot", "fixed", 0, 175, 0, 0)
+    add("ARM:gripperLeft", "ARM:wristrot", "revolute", 180, 126.44, 90, 17.25, limits=(-150, 150))
+    add("LeftFingerFrame", "ARM:gripperLeft", "fixed", 80, -15, 0, 85)
+    add("ARM:gripperRight", "ARM:wristrot", "revolute", 0, 126.44, -90, 17.25, limits=(-150, 150))
+    add("RightFingerFrame", "ARM:gripperRight", "fixed", -80, 15, 0, 85)
+    return t
+
+
+def planar_arm(lengths, limits=None, name=None) -> KinematicTree:
+    """The lecture's planar arm: joints ``J0 .. J(n−1)`` turning about z, tip frame ``Jn``.
+
+    ``J0`` sits at the base origin; joint i+1 (or the tip) sits ``L(i+1)``
+    along the x axis of link i.  Joint values are the lecture's θ0, θ1, ...
+    given as ``{"J0": θ0, "J1": θ1, ...}``.
+
+    Parameters
+    ----------
+    lengths : sequence of float
+        ``L1, L2, ...`` in mm (any unit; the arm does not care).
+    limits : sequence of (min, max) or None, one per joint, radians
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> arm = planar_arm([10, 5])
+    >>> np.round(arm.position("J2", {"J0": np.pi / 2, "J1": -np.pi / 2}), 9)
+    array([ 5., 10.,  0.])
+    """
+    lengths = [float(L) for L in lengths]
+    if not lengths or any(L <= 0 for L in lengths):
+        raise ValueError(f"a planar arm needs one or more positive link lengths, got {lengths}")
+    if limits is not None and len(limits) != len(lengths):
+        raise ValueError(f"give one (min, max) per joint: {len(lengths)} joints, {len(limits)} limits")
+    n = len(lengths)
+    t = KinematicTree(name or f"{n}-link planar arm", source="the lecture's planar arm")
+    t.add_frame("base")
+    parent, r = "base", 0.0
+    for i in range(n):
+        t.add_frame(f"J{i}", parent, "revolute", r=r, limits=None if limits is None else limits[i],
+                    description=f"joint {i}: θ{i}")
+        parent, r = f"J{i}", lengths[i]
+    t.add_frame(f"J{n}", parent, r=r, description="the tip")
+    return t
+
+
+# The lecture's chain diagrams, as structure only: chain name -> its parts, in order.
+CHAIN_STRUCTURES = {
+    "AIBO": {
+        "root": "BaseFrame (centre of the body)",
+        "chains": {
+            "left front leg": ["leg joints", "paw"],
+            "right front leg": ["leg joints", "paw"],
+            "left back leg": ["leg joints", "paw"],
+            "right back leg": ["leg joints", "paw"],
+            "head": ["tilt", "pan", "nod", "camera"],
+            "mouth": ["mouth joint"],
+            "near IR range sensor": ["IR sensor"],
+            "far IR range sensor": ["IR sensor"],
+            "chest IR range sensor": ["IR sensor"],
+        },
+        "source": "the lecture: 9 chains from the centre of the body (4 legs, head/camera, mouth, 3 IR)",
+    },
+    "Chiara": {
+        "root": "BaseFrame",
+        "chains": {
+            "head / camera / IR": ["head joints", "camera", "IR"],
+            "arm": ["arm joints", "gripper"],
+            "left front leg": ["leg joints"],
+            "right front leg (4-dof)": ["4 leg joints"],
+            "left middle leg": ["leg joints"],
+            "right middle leg": ["leg joints"],
+            "left back leg": ["leg joints"],
+            "right back leg": ["leg joints"],
+        },
+        "source": "the lecture: 8 major chains (head/camera/IR, arm, six legs, the right front leg 4-dof)",
+    },
+}
