@@ -356,13 +356,14 @@ class KinematicTree:
         is ever formed.
         """
         path = self.path_to_root(frame)
-        path = path[: path.index(ancestor)][::-1]
-        T = np.eye(4) if n is None else np.tile(np.eye(4), (n, 1, 1))
-        for name in path:
-            joint = self._joints[name]
-            T = (T.reshape(-1, 4) @ joint.placement).reshape(T.shape)
+        joints = [self._joints[name] for name in path[: path.index(ancestor)][::-1]]
+        if n is not None:
+            return _down_batch(joints, values, n)
+        T = np.eye(4)
+        for joint in joints:
+            T = T @ joint.placement
             if joint.movable:
-                _move(T, joint, values[name])
+                _move(T, joint, values[joint.name])
         return T
 
     def _symbolic(self, from_frame, to_frame, c, values):
@@ -386,14 +387,60 @@ class KinematicTree:
 
 
 def _motion(joint, value):
-    """The joint's own motion as a matrix (used on the symbolic path)."""
+    """The joint's own motion as a matrix (the symbolic and planar paths use it)."""
     if joint.kind == "revolute":
         return rot_z(value + joint.q_offset)
     if joint.kind == "prismatic":
         return translate(0, 0, value + joint.q_offset)
     x, y, h = value
     M = translate(x, y, 0) @ rot_z(h)
-    return invert_transform(M) if joint.kind == "world" else M
+    return invert_transform(M, check=False) if joint.kind == "world" else M
+
+
+_CHUNK = 8192  # configurations per block: a block's columns stay in the CPU cache
+
+
+def _down_batch(joints, values, n):
+    """Batched :meth:`KinematicTree._down`, blockwise, in column layout.
+
+    A block of m poses is kept as ``C[k, row, i]`` = entry (row, k) of pose i
+    (rows 0..2; row 3 is always 0 0 0 1).  ``T · P`` for a constant P is then
+    one small matrix product ``Pᵀ · C``, and a revolute joint only mixes the
+    columns 0 and 1 with element-wise cos and sin.
+    """
+    out = np.zeros((n, 4, 4))
+    out[:, 3, 3] = 1.0
+    if not joints:
+        out[:, :3, :3] = np.eye(3)
+        return out
+    angles = {}
+    for j in joints:
+        if j.kind == "revolute":
+            a = np.broadcast_to(values[j.name] + j.q_offset, (n,))
+            angles[j.name] = (np.cos(a), np.sin(a))
+    for start in range(0, n, _CHUNK):
+        stop = min(n, start + _CHUNK)
+        m = stop - start
+        C = np.repeat(joints[0].placement[:3, :].T[:, :, None], m, axis=2)
+        for k, joint in enumerate(joints):
+            if k:
+                C = (joint.placement.T @ C.reshape(4, -1)).reshape(4, 3, m)
+            if joint.kind == "revolute":
+                c, s = (v[start:stop] for v in angles[joint.name])
+                x = C[0] * c
+                x += C[1] * s
+                C[1] *= c
+                C[1] -= C[0] * s
+                C[0] = x
+            elif joint.kind == "prismatic":
+                dz = np.broadcast_to(values[joint.name] + joint.q_offset, (n,))[start:stop]
+                C[3] += dz * C[2]
+            elif joint.movable:
+                v = np.broadcast_to(np.asarray(values[joint.name], dtype=float), (n, 3))[start:stop]
+                M = _motion(joint, (v[:, 0], v[:, 1], v[:, 2]))
+                C = np.einsum("mjk,jrm->krm", M, C)
+        out[start:stop, :3, :] = C.transpose(2, 1, 0)
+    return out
 
 
 def _move(T, joint, value):
@@ -410,8 +457,4 @@ def _move(T, joint, value):
         dz = value + joint.q_offset
         T[..., :, 3] += (dz[:, None] if np.ndim(dz) else dz) * T[..., :, 2]
     else:
-        value = np.asarray(value, dtype=float)
-        M = translate(value[..., 0], value[..., 1], 0) @ rot_z(value[..., 2])
-        if joint.kind == "world":
-            M = invert_transform(M, check=False)
-        T[...] = T @ M
+        T[...] = T @ _motion(joint, np.asarray(value, dtype=float))
