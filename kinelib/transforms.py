@@ -173,7 +173,7 @@ def rotate_about(p, theta, deg=False):
     Examples
     --------
     >>> import numpy as np
-    >>> np.round(rotate_about((1, 0, 0), np.pi) @ [0, 0, 0, 1], 12)
+    >>> np.round(rotate_about((1, 0, 0), np.pi) @ [0, 0, 0, 1], 12) + 0.0
     array([2., 0., 0., 1.])
     """
     px, py, pz = _xyz("p", p)

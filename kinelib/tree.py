@@ -319,7 +319,7 @@ class KinematicTree:
         >>> import numpy as np
         >>> from kinelib.robots import cozmo
         >>> T = cozmo().transform("camera", "base", {"head": 0.0})
-        >>> np.round(T @ [0, 0, 0, 1], 9)
+        >>> np.round(T @ [0, 0, 0, 1], 9) + 0.0
         array([ 5. ,  0. , 27.5,  1. ])
         """
         self[from_frame], self[to_frame]
