@@ -1,0 +1,83 @@
+"""exercises/ is generated from solutions/ and must not drift."""
+
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tools"))
+import make_exercises as mx  # noqa: E402
+
+
+def _nb(*cells, exercise="ex01"):
+    return {"cells": list(cells), "metadata": {"kinelib": {"exercise": exercise}}, "nbformat": 4,
+            "nbformat_minor": 5}
+
+
+def _code(src, tags=None):
+    return {"cell_type": "code", "source": src, "metadata": {"tags": tags or []}, "outputs": [
+        {"output_type": "stream", "name": "stdout", "text": "42\n"}], "execution_count": 3}
+
+
+def test_solution_block_becomes_stub_at_its_indentation():
+    src = "def f(x):\n    '''Doc.'''\n    # BEGIN SOLUTION\n    y = x + 1\n    return y\n    # END SOLUTION\n"
+    out = mx.strip_code(src, "t")
+    assert out == "def f(x):\n    '''Doc.'''\n    raise NotImplementedError(\"your code here\")\n"
+    namespace = {}
+    exec(out, namespace)
+    with pytest.raises(NotImplementedError):
+        namespace["f"](1)
+
+
+def test_exercise_drops_outputs_solution_cells_and_markdown_answers_keeps_metadata():
+    sol = _nb(_code("x = 1\n### BEGIN SOLUTION\nx = 2\n### END SOLUTION\nprint(x)\n"),
+              _code("plt.plot([1, 2])\n", tags=["solution"]),
+              {"cell_type": "markdown", "metadata": {},
+               "source": "Why?\n<!-- BEGIN SOLUTION -->\nBecause.\n<!-- END SOLUTION -->\n"})
+    ex = mx.make_exercise(sol)
+    assert ex["metadata"]["kinelib"]["exercise"] == "ex01"
+    assert ex["cells"][0]["source"] == 'x = 1\nraise NotImplementedError("your code here")\nprint(x)\n'
+    assert all(c.get("outputs", []) == [] for c in ex["cells"])
+    assert ex["cells"][0]["execution_count"] is None
+    assert "plt.plot" not in ex["cells"][1]["source"]
+    assert ex["cells"][2]["source"] == "Why?\n*Your answer here.*\n"
+    assert sol["cells"][0]["outputs"], "the solution notebook itself is untouched"
+
+
+@pytest.mark.parametrize("src, message", [
+    ("# BEGIN SOLUTION\nx = 1\n", "never closed"),
+    ("x = 1\n# END SOLUTION\n", "without BEGIN"),
+    ("# BEGIN SOLUTION\n# BEGIN SOLUTION\n# END SOLUTION\n", "inside another"),
+])
+def test_unpaired_markers_are_errors(src, message):
+    with pytest.raises(mx.MarkerError, match=message):
+        mx.strip_code(src, "cell 0")
+
+
+def test_missing_exercise_id_is_an_error(tmp_path):
+    (tmp_path / "solutions").mkdir()
+    (tmp_path / "exercises").mkdir()
+    nb = _nb(_code("x = 1\n"))
+    del nb["metadata"]["kinelib"]
+    (tmp_path / "solutions" / "01_x.ipynb").write_text(json.dumps(nb))
+    with pytest.raises(mx.MarkerError, match="metadata.kinelib.exercise"):
+        mx.plan(tmp_path)
+
+
+def test_stale_detects_edits_and_orphans(tmp_path):
+    (tmp_path / "solutions").mkdir()
+    (tmp_path / "exercises").mkdir()
+    (tmp_path / "solutions" / "01_x.ipynb").write_text(json.dumps(_nb(_code("x = 1\n"))))
+    assert mx.stale(tmp_path) == ["01_x.ipynb: out of date"]
+    for path, text in mx.plan(tmp_path).items():
+        path.write_text(text)
+    assert mx.stale(tmp_path) == []
+    (tmp_path / "exercises" / "01_x.ipynb").write_text("{}")
+    (tmp_path / "exercises" / "02_y.ipynb").write_text("{}")
+    assert mx.stale(tmp_path) == ["01_x.ipynb: out of date", "02_y.ipynb: has no solution notebook"]
+
+
+def test_repository_exercises_are_fresh():
+    assert mx.stale() == [], "exercises/ is stale: run python3 tools/make_exercises.py"

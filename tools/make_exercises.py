@@ -1,0 +1,129 @@
+#!/usr/bin/env python3
+"""Generate ``exercises/`` from ``solutions/``: never edit an exercise notebook by hand.
+
+    python3 tools/make_exercises.py           # (re)write exercises/*.ipynb
+    python3 tools/make_exercises.py --check   # exit 1 and list the stale ones
+
+In a solution notebook:
+
+- in a code cell, the lines between ``# BEGIN SOLUTION`` and ``# END SOLUTION``
+  become ``raise NotImplementedError("your code here")`` at the marker's
+  indentation;
+- a code cell tagged ``solution`` (a picture that is the answer, say) becomes
+  a comment inviting the student's own code;
+- in a markdown cell, the text between ``<!-- BEGIN SOLUTION -->`` and
+  ``<!-- END SOLUTION -->`` becomes "*Your answer here.*";
+- every output and execution count is removed.
+
+The notebook metadata (``metadata.kinelib.exercise`` included) is kept, so the
+autograder knows which exercise a submitted notebook is.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+BEGIN = re.compile(r"^(\s*)#+\s*BEGIN SOLUTION\s*$")
+END = re.compile(r"^\s*#+\s*END SOLUTION\s*$")
+MD_BLOCK = re.compile(r"<!--\s*BEGIN SOLUTION\s*-->.*?<!--\s*END SOLUTION\s*-->", re.S)
+STUB = 'raise NotImplementedError("your code here")'
+PICTURE_STUB = "# Your code here: draw your answer (this part is not graded).\n"
+
+
+class MarkerError(ValueError):
+    """A solution notebook's markers do not pair up."""
+
+
+def strip_code(source: str, where: str) -> str:
+    out, inside, indent = [], False, ""
+    for number, line in enumerate(source.splitlines(keepends=True), 1):
+        begin, end = BEGIN.match(line), END.match(line)
+        if begin:
+            if inside:
+                raise MarkerError(f"{where}, line {number}: BEGIN SOLUTION inside another solution block")
+            inside, indent = True, begin.group(1)
+            out.append(f"{indent}{STUB}\n")
+        elif end:
+            if not inside:
+                raise MarkerError(f"{where}, line {number}: END SOLUTION without BEGIN")
+            inside = False
+        elif not inside:
+            out.append(line)
+    if inside:
+        raise MarkerError(f"{where}: BEGIN SOLUTION is never closed")
+    return "".join(out)
+
+
+def _source(cell) -> str:
+    src = cell.get("source", "")
+    return "".join(src) if isinstance(src, list) else src
+
+
+def make_exercise(solution: dict, name: str = "notebook") -> dict:
+    """The exercise version of a solution notebook (a new dict; the input is untouched)."""
+    nb = json.loads(json.dumps(solution))
+    for index, cell in enumerate(nb["cells"]):
+        where = f"{name}, cell {index}"
+        source = _source(cell)
+        if cell["cell_type"] == "code":
+            tags = cell.get("metadata", {}).get("tags", [])
+            source = PICTURE_STUB if "solution" in tags else strip_code(source, where)
+            cell["outputs"] = []
+            cell["execution_count"] = None
+            if "solution" in tags:
+                cell["metadata"]["tags"] = [t for t in tags if t != "solution"]
+        elif cell["cell_type"] == "markdown":
+            source = MD_BLOCK.sub("*Your answer here.*", source)
+        cell["source"] = source
+        cell.get("metadata", {}).pop("execution", None)
+    return nb
+
+
+def dumps(nb: dict) -> str:
+    return json.dumps(nb, indent=1, ensure_ascii=False, sort_keys=True) + "\n"
+
+
+def plan(root: Path = ROOT) -> dict[Path, str]:
+    """``{exercise path: the text it should have}`` for every solution notebook."""
+    wanted = {}
+    for sol in sorted((root / "solutions").glob("*.ipynb")):
+        nb = json.loads(sol.read_text(encoding="utf-8"))
+        if "exercise" not in nb.get("metadata", {}).get("kinelib", {}):
+            raise MarkerError(f"{sol.name}: metadata.kinelib.exercise is missing")
+        wanted[root / "exercises" / sol.name] = dumps(make_exercise(nb, sol.name))
+    return wanted
+
+
+def stale(root: Path = ROOT) -> list[str]:
+    """Exercise notebooks that differ from what their solutions generate (or have no solution)."""
+    wanted = plan(root)
+    problems = [f"{p.name}: out of date" for p, text in wanted.items()
+                if not p.exists() or p.read_text(encoding="utf-8") != text]
+    problems += [f"{p.name}: has no solution notebook" for p in sorted((root / "exercises").glob("*.ipynb"))
+                 if p not in wanted]
+    return problems
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--check", action="store_true", help="only report stale exercise notebooks")
+    args = parser.parse_args(argv)
+    if args.check:
+        problems = stale()
+        for p in problems:
+            print(f"stale: {p}  (run python3 tools/make_exercises.py)")
+        return 1 if problems else 0
+    for path, text in plan().items():
+        if not path.exists() or path.read_text(encoding="utf-8") != text:
+            path.write_text(text, encoding="utf-8")
+            print(f"wrote {path.relative_to(ROOT)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
