@@ -29,6 +29,22 @@ def is_symbolic(*values) -> bool:
     return False
 
 
+def as_float_array(value):
+    """``np.asarray(value, dtype=float)``, refusing what numpy would silently turn into numbers.
+
+    ``None`` would become ``nan``, ``"0.5"`` would become ``0.5`` and ``True``
+    would become ``1.0``; all three raise ``TypeError`` here, as does anything
+    else that is not a real number or an array of them.
+    """
+    raw = np.asarray(value)
+    if raw.dtype.kind == "O":
+        if any(v is None or isinstance(v, (str, bytes, bool)) for v in raw.flat):
+            raise TypeError("not a number")
+    elif raw.dtype.kind not in "iuf":
+        raise TypeError("not a number")
+    return raw.astype(float)
+
+
 def check_scalar_or_batch(name: str, value):
     """Return ``value`` as a float or a 1-D float array, or raise naming ``name``.
 
@@ -41,7 +57,7 @@ def check_scalar_or_batch(name: str, value):
     if isinstance(value, numbers.Real):
         return float(value)
     try:
-        arr = np.asarray(value, dtype=float)
+        arr = as_float_array(value)
     except (TypeError, ValueError):
         raise TypeError(
             f"{name} must be a number, an array of shape (N,) or a sympy expression, "

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._backend import is_symbolic
 from .transforms import invert_transform
 
 __all__ = ["ancestors", "common_ancestor", "frame_to_frame"]
@@ -41,10 +42,20 @@ def common_ancestor(parent, i, j):
     raise ValueError(f"frames {i!r} and {j!r} are in different trees")
 
 
+def _product(A, B):
+    """``A · B`` for arrays and stacks, or a sympy Matrix when either factor is symbolic."""
+    if is_symbolic(A) or is_symbolic(B):
+        import sympy
+
+        return sympy.Matrix(A) * sympy.Matrix(B)
+    return A @ B
+
+
 def _to_ancestor(parent, to_parent, frame, ancestor):
     T = np.eye(4)
     while frame != ancestor:
-        T = np.asarray(to_parent[frame], dtype=float) @ T
+        M = to_parent[frame]
+        T = _product(M if is_symbolic(M) else np.asarray(M, dtype=float), T)
         frame = parent[frame]
     return T
 
@@ -61,6 +72,9 @@ def frame_to_frame(parent, to_parent, i, j):
     i, j : str
         Frame names.
 
+    The matrices may be ``(4, 4)`` arrays, ``(N, 4, 4)`` stacks or sympy
+    matrices; the result is of the same kind.
+
     Examples
     --------
     >>> import numpy as np
@@ -73,4 +87,4 @@ def frame_to_frame(parent, to_parent, i, j):
     c = common_ancestor(parent, i, j)
     T_ic = _to_ancestor(parent, to_parent, i, c)
     T_jc = _to_ancestor(parent, to_parent, j, c)
-    return invert_transform(T_jc, check=False) @ T_ic
+    return _product(invert_transform(T_jc, check=False), T_ic)

@@ -232,7 +232,7 @@ def invert_transform(T, check=True):
 
 
 def point(x, y, z):
-    """The homogeneous point ``[x, y, z, 1]``.
+    """The homogeneous point ``[x, y, z, 1]`` (an ``(N, 4)`` stack for ``(N,)`` coordinates).
 
     Examples
     --------
@@ -243,11 +243,13 @@ def point(x, y, z):
         import sympy
 
         return sympy.Matrix([x, y, z, 1])
-    return np.array([x, y, z, 1.0], dtype=float)
+    return _stack4(x, y, z, 1.0)
 
 
 def direction(x, y, z):
     """The direction (point at infinity) ``[x, y, z, 0]``: translations do not move it.
+
+    ``(N,)`` coordinates give an ``(N, 4)`` stack, as for :func:`point`.
 
     Examples
     --------
@@ -258,7 +260,16 @@ def direction(x, y, z):
         import sympy
 
         return sympy.Matrix([x, y, z, 0])
-    return np.array([x, y, z, 0.0], dtype=float)
+    return _stack4(x, y, z, 0.0)
+
+
+def _stack4(x, y, z, w):
+    """``[x, y, z, w]``, or an ``(N, 4)`` stack when some coordinate is an ``(N,)`` array."""
+    xyz = [check_scalar_or_batch(n, v) for n, v in zip("xyz", (x, y, z))]
+    try:
+        return np.stack(np.broadcast_arrays(*xyz, w), axis=-1)
+    except ValueError:
+        raise ValueError(f"batched coordinates disagree in shape: {[np.shape(c) for c in xyz]}") from None
 
 
 def to_cartesian(v):

@@ -50,7 +50,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._backend import is_symbolic
+from ._backend import as_float_array, is_symbolic
 from .dh import dh_matrix
 from .transforms import invert_transform, rot_z, translate
 
@@ -267,15 +267,23 @@ class KinematicTree:
                 values[joint.name] = np.zeros(3) if joint.kind in ("planar", "world") else 0.0
         for joint in self:
             if joint.follows is not None:
-                values[joint.name] = joint.gain * values[joint.follows]
+                leader = values[joint.follows]
+                gain = joint.gain
+                if is_symbolic(leader):
+                    import sympy
+
+                    gain = sympy.nsimplify(gain)  # -1, not -1.0, in symbolic answers
+                values[joint.name] = gain * leader
         return values, n
 
     @staticmethod
     def _check_value(joint, value):
         try:
-            arr = np.asarray(value, dtype=float)
+            arr = as_float_array(value)
         except (TypeError, ValueError):
             raise TypeError(f"the value of joint {joint.name!r} must be numeric, got {value!r}") from None
+        if not np.all(np.isfinite(arr)):
+            raise ValueError(f"the value of joint {joint.name!r} must be finite, got {value!r}")
         if joint.kind in ("planar", "world"):
             if arr.shape == (3,):
                 return arr, None

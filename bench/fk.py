@@ -1,0 +1,157 @@
+"""Forward-kinematics benchmark: Calliope's GripperFrame in BaseFrame.
+
+Times, on the same seeded random in-limit arm configurations,
+
+1. kinelib batched: one ``tree.transform("GripperFrame", "BaseFrame", q_batch)``
+   call with ``(N,)`` arrays for the five arm joints;
+2. kinelib loop: a Python loop of single-configuration ``tree.transform`` calls,
+   timed on a subset and extrapolated to N (the output says so);
+3. Robotics Toolbox for Python (``roboticstoolbox-python``, if installed):
+   ``fkine`` of an ETS built from the same DH numbers
+   (``Rz(θ)·tz(d)·tx(r)·Rx(α)·Rz(qOffset)·Rz(q)`` per joint, then ``tz(175)``
+   for the gripper), after checking that it agrees with kinelib to 1e-9 on
+   every configuration.
+
+Run from the repository root::
+
+    python bench/fk.py                 # N = 100,000, loop on 5,000
+    python bench/fk.py --n 20000 --loop-n 1000 --repeat 5
+
+Targets (issue 2): batched >= 5x faster than RTB fkine, >= 50x faster than the loop.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import platform
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+from kinelib import robots  # noqa: E402
+
+# Calliope5KP's arm, copied from reference/robots.md (θ°, d, α°, r, qOffset°, min°, max°).
+ARM = [
+    ("ARM:base", -45.613, 134.345, 0, 139.95, 50.613, -150, 75),
+    ("ARM:shoulder", 0, 0, 90, 102.327, 0, -57, 150),
+    ("ARM:elbow", 0, 0, 0, 146.45, 0, -150, 150),
+    ("ARM:wrist", 0, 0, 0, 122.19, 0, -124, 135),
+    ("ARM:wristrot", -90, 1.376, -90, 22.5, 0, -150, 150),
+]
+GRIPPER_D = 175.0  # GripperFrame: θ 0, d 175, α 0, r 0 below ARM:wristrot
+JOINTS = [row[0] for row in ARM]
+
+
+def best_of(repeat, fn):
+    """The fastest of ``repeat`` runs of ``fn()`` (seconds) and its last result."""
+    best, out = math.inf, None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out = fn()
+        best = min(best, time.perf_counter() - t0)
+    return best, out
+
+
+def rtb_model():
+    """An ETS of the arm, or None (with the reason) when roboticstoolbox-python is not installed."""
+    try:
+        import warnings
+
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            from roboticstoolbox import ET
+    except Exception as exc:  # ImportError, or a broken install
+        return None, f"{type(exc).__name__}: {exc}"
+    ets = None
+    for _, theta, d, alpha, r, q_off, _, _ in ARM:
+        parts = [ET.Rz(math.radians(theta)) if theta else None, ET.tz(d) if d else None,
+                 ET.tx(r) if r else None, ET.Rx(math.radians(alpha)) if alpha else None,
+                 ET.Rz(math.radians(q_off)) if q_off else None, ET.Rz()]
+        for p in parts:
+            if p is not None:
+                ets = p if ets is None else ets * p
+    ets = ets * ET.tz(GRIPPER_D)
+    assert ets.n == len(ARM)
+    return ets, None
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--n", type=int, default=100_000, help="configurations (default 100000)")
+    ap.add_argument("--loop-n", type=int, default=5_000, help="configurations timed in the Python loop")
+    ap.add_argument("--repeat", type=int, default=3, help="timing runs; the best is reported")
+    ap.add_argument("--seed", type=int, default=2024)
+    args = ap.parse_args(argv)
+
+    tree = robots.calliope()
+    rng = np.random.default_rng(args.seed)
+    lo = np.radians([row[6] for row in ARM])
+    hi = np.radians([row[7] for row in ARM])
+    Q = rng.uniform(lo, hi, size=(args.n, len(ARM)))  # (N, 5), in limits
+    for name, l, h in zip(JOINTS, lo, hi):
+        assert np.allclose(tree[name].limits, (l, h)), name
+    q_batch = {name: Q[:, i] for i, name in enumerate(JOINTS)}
+    m = min(args.loop_n, args.n)
+
+    print(f"FK of Calliope5KP GripperFrame in BaseFrame, {args.n:,} random in-limit configurations "
+          f"(seed {args.seed})")
+    print(f"python {platform.python_version()}, numpy {np.__version__}, {platform.machine()}, "
+          f"best of {args.repeat} runs\n")
+
+    def batched():
+        return tree.transform("GripperFrame", "BaseFrame", q_batch)
+
+    def loop():
+        return np.array([tree.transform("GripperFrame", "BaseFrame", {n: float(Q[k, i]) for i, n in enumerate(JOINTS)})
+                         for k in range(m)])
+
+    t_batch, T = best_of(args.repeat, batched)
+    t_loop_m, T_loop = best_of(max(1, min(args.repeat, 2)), loop)
+    err_loop = np.abs(T_loop - T[:m]).max()
+    assert err_loop < 1e-9, f"batched and loop disagree by {err_loop:g}"
+    t_loop = t_loop_m * args.n / m
+
+    rows = [("kinelib batched (one call)", t_batch, "measured")]
+    rows.append(("kinelib loop of single calls", t_loop,
+                 f"measured {t_loop_m:.3f} s on {m:,}, extrapolated x{args.n / m:g}" if m < args.n else "measured"))
+
+    ets, why = rtb_model()
+    t_rtb = None
+    if ets is not None:
+        import roboticstoolbox
+
+        T_rtb = ets.fkine(Q).A
+        T_rtb = np.asarray(T_rtb).reshape(args.n, 4, 4)
+        err_rtb = np.abs(T_rtb - T).max()
+        assert err_rtb < 1e-9, f"kinelib and RTB disagree by {err_rtb:g} (max abs)"
+        print(f"check: RTB {roboticstoolbox.__version__} ETS.fkine agrees with kinelib on all {args.n:,} "
+              f"configurations, max |diff| = {err_rtb:.2e} (< 1e-9)")
+        t_rtb, _ = best_of(args.repeat, lambda: ets.fkine(Q))
+        rows.append((f"RTB {roboticstoolbox.__version__} ETS.fkine (one call, (N, 5))", t_rtb, "measured"))
+    print(f"check: loop agrees with batched on {m:,} configurations, max |diff| = {err_loop:.2e}\n")
+
+    width = max(len(r[0]) for r in rows)
+    for label, t, note in rows:
+        print(f"  {label:<{width}}  {t:9.4f} s  {1e6 * t / args.n:8.3f} us/config  ({note})")
+    print()
+    ok = True
+    r_loop = t_loop / t_batch
+    ok &= r_loop >= 50
+    print(f"  batched vs loop: {r_loop:7.1f}x faster  (target >= 50x: {'met' if r_loop >= 50 else 'NOT met'})")
+    if t_rtb is not None:
+        r_rtb = t_rtb / t_batch
+        ok &= r_rtb >= 5
+        print(f"  batched vs RTB : {r_rtb:7.1f}x faster  (target >=  5x: {'met' if r_rtb >= 5 else 'NOT met'})")
+    else:
+        print(f"  RTB comparison skipped: roboticstoolbox-python not importable ({why}); "
+              f"pip install roboticstoolbox-python")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
