@@ -179,7 +179,11 @@ def planar_arm(lengths, limits=None, name=None) -> KinematicTree:
     >>> np.round(arm.position("J2", {"J0": np.pi / 2, "J1": -np.pi / 2}), 9)
     array([ 5., 10.,  0.])
     """
-    lengths = [float(L) for L in lengths]
+    try:
+        lengths = [float(L) for L in lengths]
+    except TypeError:
+        raise TypeError(f"planar_arm needs numeric link lengths, got {list(lengths)}; for symbolic "
+                        "lengths multiply rot_z and translate yourself (lecture 2)") from None
     if not lengths or any(L <= 0 for L in lengths):
         raise ValueError(f"a planar arm needs one or more positive link lengths, got {lengths}")
     if limits is not None and len(limits) != len(lengths):
