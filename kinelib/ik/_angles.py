@@ -1,0 +1,71 @@
+"""Small angle helpers shared by the analytic solvers."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+TWO_PI = 2.0 * math.pi
+TOL = 1e-9  # radians: how far outside a limit round-off may put an exact answer
+
+
+def wrap(theta):
+    """Angle(s) wrapped to (−π, π]."""
+    theta = np.asarray(theta, dtype=float)
+    # one subtraction or addition covers (−3π, 3π], where the solvers' angles live
+    out = np.where(theta > np.pi, theta - TWO_PI, np.where(theta <= -np.pi, theta + TWO_PI, theta))
+    if np.any(np.abs(out) > np.pi):
+        out = np.pi - np.mod(np.pi - theta, TWO_PI)
+    return out
+
+
+def fit(theta, limits):
+    """Shift ``theta`` by a multiple of 2π into ``limits``.
+
+    Returns ``(angle, ok)``: without limits the angle wrapped to (−π, π] and
+    ``ok`` True; with limits ``(lo, hi)`` the representative of
+    ``theta + 2πk`` inside ``[lo, hi]`` (clipped onto it, so answers hold
+    exactly) and ``ok`` False where there is none.
+    """
+    theta = np.asarray(theta, dtype=float)
+    if limits is None:
+        return wrap(theta), True
+    lo, hi = float(limits[0]), float(limits[1])
+    if not math.isfinite(lo) and not math.isfinite(hi):
+        return wrap(theta), True
+    if not math.isfinite(lo):  # (-inf, hi]: the representative just below hi
+        t = theta - TWO_PI * np.ceil((theta - hi - TOL) / TWO_PI)
+        return np.minimum(t, hi), True
+    k = np.ceil((lo - TOL - theta) / TWO_PI)
+    t = theta + TWO_PI * k
+    ok = t <= hi + TOL
+    return np.clip(t, lo, hi), ok
+
+
+def check_limits(limits, n, what="joint"):
+    """``limits`` as a list of n ``(lo, hi)`` pairs or ``None`` entries (checked)."""
+    if limits is None:
+        return [None] * n
+    limits = list(limits)
+    if len(limits) != n:
+        raise ValueError(f"give one (min, max) or None per {what}: expected {n}, got {len(limits)}")
+    out = []
+    for i, lim in enumerate(limits):
+        if lim is None:
+            out.append(None)
+            continue
+        try:
+            lo, hi = (float(v) for v in lim)
+        except (TypeError, ValueError):
+            raise ValueError(f"limits[{i}] must be a (min, max) pair or None, got {lim!r}") from None
+        if not lo <= hi:
+            raise ValueError(f"limits[{i}] must satisfy min <= max, got {lim!r}")
+        out.append((lo, hi))
+    return out
+
+
+def scalar_or_array(a):
+    """A Python float for a 0-d value, else the array itself."""
+    a = np.asarray(a, dtype=float)
+    return float(a) if a.ndim == 0 else a
