@@ -1,0 +1,383 @@
+"""The building blocks of an exercise specification.
+
+A spec module (``autograder/specs/exNN.py``) defines one module-level name,
+``SPEC``, a :class:`Spec`.  Everything in this file runs in the *grader*
+(trusted) process; none of it is ever given student objects, only the plain
+data (floats, nested lists, strings) that came back from the sandbox.
+
+The pieces
+----------
+:class:`Graded`
+    One graded function: its name, points, a seeded input generator, the
+    public cases, the kinelib reference, the comparison and the known mistakes.
+:class:`Mistake`
+    A known wrong version, as executable code (``wrong``), with a name and a
+    hint.  The grader runs ``wrong`` on the failing inputs; when it reproduces
+    what the student returned, the feedback names the mistake.
+:class:`Outcome`
+    What one comparison concluded: ``ok`` and a short ``detail``.
+
+Values
+------
+The sandbox returns a student's value as an :class:`Value`: either a float
+array (``array``), or ``None`` (the function returned ``None``), or an error
+(the type names of the exception and its message).  Comparisons take the
+*expected* value (computed here, by the reference) and the received
+:class:`Value`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, Callable, Sequence
+
+import numpy as np
+
+__all__ = [
+    "Spec", "Graded", "Mistake", "Outcome", "Value", "Raised", "Symbol",
+    "compare_allclose", "compare_pose", "same_allclose", "wrap_angle", "short",
+]
+
+#: Tolerances used by the comparisons (stated in the feedback and the README).
+ATOL = 1e-6
+RTOL = 1e-6
+
+
+@dataclass(frozen=True)
+class Raised:
+    """The expected outcome "raises ``name``" (e.g. ``ValueError`` at w == 0)."""
+
+    name: str
+
+
+@dataclass(frozen=True)
+class Symbol:
+    """A sympy symbol as an argument: the sandbox creates ``sympy.Symbol(name, real=True)``."""
+
+    name: str
+
+
+@dataclass
+class Value:
+    """A student's returned value, as read back from the sandbox.
+
+    Attributes
+    ----------
+    array : numpy.ndarray or None
+        The value as a float array (a scalar has shape ``()``).
+    is_none : bool
+        The function returned ``None``.
+    error : list of str or None
+        When the call raised: the exception's class name and its base class
+        names (most derived first).
+    message : str
+        The exception's message, or why the value could not be read.
+    unreadable : bool
+        The value could not be turned into numbers.
+    """
+
+    array: np.ndarray | None = None
+    is_none: bool = False
+    error: list | None = None
+    message: str = ""
+    unreadable: bool = False
+
+    def describe(self) -> str:
+        """A short text for the feedback."""
+        if self.error:
+            return f"raised {self.error[0]}: {self.message}"[:200]
+        if self.is_none:
+            return "None (did you forget `return`?)"
+        if self.unreadable:
+            return f"a value that is not numbers ({self.message})"[:200]
+        return short(self.array)
+
+
+@dataclass
+class Outcome:
+    """The verdict of one comparison."""
+
+    ok: bool
+    detail: str = ""
+
+
+@dataclass
+class Mistake:
+    """A known wrong version of a graded function.
+
+    Parameters
+    ----------
+    name : str
+        A few words, e.g. ``"transposed rotation"``.
+    hint : str
+        The sentence the student reads, e.g. ``"your rot_z is the transpose
+        of the active rotation (the slides' form)"``.
+    wrong : callable
+        The wrong version, self-contained (imports inside, numpy and math
+        only): the tests paste its source into a submission, and the grader
+        calls it on the failing inputs to recognise the mistake.
+    detect : callable, optional
+        ``detect(args, expected, got) -> bool`` for mistakes that are easier to
+        recognise by a property than by re-running ``wrong`` (e.g. "only one
+        branch").
+    """
+
+    name: str
+    hint: str
+    wrong: Callable
+    detect: Callable | None = None
+
+
+@dataclass
+class Graded:
+    """One graded function of an exercise.
+
+    Parameters
+    ----------
+    name : str
+        The function's name in the submission (its ``__name__``).
+    points : float
+        Its share of the exercise's score, split evenly over its cases.
+    reference : str
+        The dotted kinelib name of the reference (``"kinelib.rot_z"``).  It is
+        what the grader compares against *and* what the student's code may not
+        call: in the sandbox it is replaced by a tripwire.
+    generate : callable
+        ``generate(rng) -> list of argument tuples`` (the hidden cases), from
+        a seeded ``numpy.random.Generator``.
+    public : list of tuple
+        The public cases, shown by ``check()`` in the notebook and graded too.
+    compare : callable
+        ``compare(args, expected, got: Value) -> Outcome``.
+    same : callable, optional
+        ``same(expected, got: Value) -> bool``, the equality used to match a
+        student's output against a mistake's output (default:
+        :func:`same_allclose`, plain numeric equality).
+    mistakes : list of Mistake
+    expected : callable, optional
+        ``expected(args) -> value``; defaults to calling the reference.
+    off_limits : tuple of str
+        Further dotted kinelib names the student may not call in this
+        exercise (the reference is always off limits).
+    points_at : callable, optional
+        For symbolic answers: ``points_at(args) -> list of {symbol: float}``.
+        The sandbox substitutes each point into the returned sympy object and
+        returns the numbers (see :func:`symbolic_points`); the arguments may
+        contain :class:`Symbol` placeholders.
+    """
+
+    name: str
+    points: float
+    reference: str
+    generate: Callable
+    public: list
+    compare: Callable
+    mistakes: list = field(default_factory=list)
+    same: Callable | None = None
+    expected: Callable | None = None
+    off_limits: tuple = ()
+    points_at: Callable | None = None
+
+    def reference_function(self):
+        """Import and return the kinelib reference (lazily: kinelib loads on first use)."""
+        return resolve(self.reference)
+
+    def expected_value(self, args):
+        """The reference's answer for ``args``; a :class:`Raised` when it raises."""
+        fn = self.expected or self.reference_function()
+        try:
+            return fn(*args)
+        except (ValueError, ZeroDivisionError, TypeError, KeyError) as exc:
+            return Raised(type(exc).__name__)
+
+    def matches(self, args, expected, got: Value) -> bool:
+        """True when ``got`` is what a mistake produced (``expected``): plain equality, not ``compare``."""
+        if isinstance(expected, Raised):
+            return bool(got.error) and expected.name in got.error
+        if self.same is not None:
+            return self.same(expected, got)
+        return same_allclose(expected, got)
+
+
+@dataclass
+class Spec:
+    """An exercise: an id, a version and its graded functions.
+
+    Bump ``version`` whenever cases, points or comparisons change: the batch
+    journal keys finished results on it, so a changed spec regrades.
+    """
+
+    exercise: str
+    title: str
+    version: str
+    functions: list
+    n_hidden: int = 8
+
+    def function(self, name: str) -> Graded:
+        """The graded function called ``name``."""
+        for g in self.functions:
+            if g.name == name:
+                return g
+        raise KeyError(name)
+
+    @property
+    def max_score(self) -> float:
+        return float(sum(g.points for g in self.functions))
+
+    def cases(self, seed: int, public_only: bool = False) -> dict:
+        """``{function name: [args, ...]}``: public cases first, then hidden ones.
+
+        The hidden cases come from ``numpy.random.default_rng((seed, k))`` for
+        the k-th function, so adding a function does not reshuffle the others.
+        """
+        out = {}
+        for k, g in enumerate(self.functions):
+            cases = [tuple(c) for c in g.public]
+            if not public_only:
+                rng = np.random.default_rng([seed, k])
+                cases += [tuple(c) for c in g.generate(rng)][: self.n_hidden]
+            out[g.name] = cases
+        return out
+
+
+def resolve(dotted: str):
+    """Import ``"kinelib.ik.two_link"`` and return the object."""
+    import importlib
+
+    module_name, _, attr = dotted.rpartition(".")
+    module = importlib.import_module(module_name)
+    return getattr(module, attr)
+
+
+# --------------------------------------------------------------------------- comparisons
+
+
+def short(x, digits: int = 4, limit: int = 160) -> str:
+    """A compact text of a value for feedback (rounded, one line, truncated)."""
+    if isinstance(x, Raised):
+        return f"raises {x.name}"
+    if isinstance(x, Value):
+        return x.describe()
+    try:
+        arr = np.asarray(x, dtype=float)
+        text = np.array2string(np.round(arr, digits) + 0.0, separator=", ", max_line_width=10**6,
+                               suppress_small=True, threshold=40)
+    except (TypeError, ValueError):
+        text = repr(x)
+    text = " ".join(text.split())
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _expected_raises(expected, got: Value) -> Outcome | None:
+    """Handle the cases where something raised; None when both are values."""
+    if isinstance(expected, Raised):
+        if got.error and expected.name in got.error:
+            return Outcome(True)
+        return Outcome(False, f"expected it to raise {expected.name}, got {got.describe()}")
+    if got.error or got.is_none or got.unreadable or got.array is None:
+        return Outcome(False, f"got {got.describe()}")
+    return None
+
+
+def compare_allclose(args, expected, got: Value, atol: float = ATOL, rtol: float = RTOL) -> Outcome:
+    """Equal shape (after squeezing a column vector) and ``allclose(atol, rtol)``."""
+    early = _expected_raises(expected, got)
+    if early is not None:
+        return early
+    exp = np.asarray(expected, dtype=float)
+    arr = got.array
+    if arr.shape != exp.shape and arr.size == exp.size and np.squeeze(arr).shape == np.squeeze(exp).shape:
+        arr = arr.reshape(exp.shape)
+    if arr.shape != exp.shape:
+        return Outcome(False, f"shape {arr.shape}, expected {exp.shape}")
+    if not np.all(np.isfinite(arr)):
+        return Outcome(False, "the result contains NaN or infinity")
+    if np.allclose(arr, exp, atol=atol, rtol=rtol):
+        return Outcome(True)
+    err = float(np.max(np.abs(arr - exp)))
+    return Outcome(False, f"largest difference {err:.3g} (tolerance {atol:g})")
+
+
+def rotation_angle(R: np.ndarray) -> float:
+    """The angle of the rotation ``R`` (radians, in [0, π])."""
+    c = (np.trace(R) - 1.0) / 2.0
+    return float(math.acos(max(-1.0, min(1.0, c))))
+
+
+def compare_pose(args, expected, got: Value, angle_tol: float = 1e-6, trans_tol: float = 1e-6) -> Outcome:
+    """Compare 4x4 rigid transforms by rotation angle and translation error.
+
+    The pose passes when the 3x3 blocks agree entry by entry within
+    ``angle_tol`` (which bounds the rotation angle between them), the
+    translations agree within ``trans_tol·(1 + |t|)`` and the bottom row is
+    ``[0, 0, 0, 1]``.  The feedback gives the angle (degrees) and the
+    translation error.
+    """
+    early = _expected_raises(expected, got)
+    if early is not None:
+        return early
+    exp = np.asarray(expected, dtype=float)
+    arr = got.array
+    if arr.shape != (4, 4):
+        return Outcome(False, f"shape {arr.shape}, expected (4, 4)")
+    if not np.all(np.isfinite(arr)):
+        return Outcome(False, "the matrix contains NaN or infinity")
+    R, t, bottom = arr[:3, :3], arr[:3, 3], arr[3]
+    Re, te = exp[:3, :3], exp[:3, 3]
+    rot_ok = np.allclose(R, Re, atol=angle_tol, rtol=0)
+    trans_err = float(np.linalg.norm(t - te))
+    trans_ok = trans_err <= trans_tol * (1 + float(np.linalg.norm(te)))
+    bottom_ok = np.allclose(bottom, [0, 0, 0, 1], atol=1e-9)
+    if rot_ok and trans_ok and bottom_ok:
+        return Outcome(True)
+    parts = []
+    if not rot_ok:
+        u, _, vt = np.linalg.svd(R.T @ Re)  # nearest rotation, so the angle is defined
+        angle = math.degrees(rotation_angle(u @ vt))
+        parts.append(f"rotation off by {angle:.3g}°" if angle > 1e-6 else "the 3x3 part is wrong")
+    if not trans_ok:
+        parts.append(f"translation off by {trans_err:.3g} mm")
+    if not bottom_ok:
+        parts.append(f"bottom row {short(bottom)} should be [0, 0, 0, 1]")
+    return Outcome(False, ", ".join(parts))
+
+
+def same_allclose(expected, got: Value, atol: float = 1e-6) -> bool:
+    """Plain equality of numbers (used to match a mistake's output)."""
+    if isinstance(expected, Raised):
+        return bool(got.error) and expected.name in got.error
+    if got.array is None:
+        return False
+    exp = np.asarray(expected, dtype=float)
+    arr = got.array
+    if arr.size != exp.size:
+        return False
+    if arr.shape != exp.shape:
+        if np.squeeze(arr).shape != np.squeeze(exp).shape:
+            return False
+        arr = arr.reshape(exp.shape)
+    return bool(np.allclose(arr, exp, atol=atol, rtol=1e-6, equal_nan=True))
+
+
+def wrap_angle(a):
+    """Angles wrapped into (-π, π]."""
+    return np.pi - np.mod(np.pi - np.asarray(a, dtype=float), 2 * np.pi)
+
+
+def angles_close(a, b, tol: float = 1e-6) -> bool:
+    """Angles equal modulo 2π."""
+    return bool(np.all(np.abs(wrap_angle(np.asarray(a) - np.asarray(b))) < tol))
+
+
+def symbolic_points(rng, symbols: Sequence[str], n: int = 5, low: float = -2.0, high: float = 2.0):
+    """Random numeric points for checking a symbolic answer numerically.
+
+    A symbolic answer is graded by equivalence: the sandbox substitutes these
+    points into the student's sympy expression (``expr.subs``, never
+    ``eval``/``sympify`` of a string) and returns the numbers; the grader
+    compares them with the reference evaluated at the same points.  (For the
+    spec modules of ex02 and later.)
+    """
+    return [{s: float(v) for s, v in zip(symbols, rng.uniform(low, high, len(symbols)))} for _ in range(n)]
+

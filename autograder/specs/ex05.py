@@ -1,0 +1,498 @@
+"""ex05, inverse kinematics of planar arms.
+
+The contract (COURSE.md): ``fk_2link`` gives the tip (x, y); ``ik_1link`` is
+atan2(y, x) (also off the circle); ``ik_2link`` returns every (θ0, θ1), elbow
+down (s2 = +√(1−c2²)) first, both entries on the boundary, ``[]`` when out of
+reach; ``ik_2link_closest`` returns one (θ0, θ1) putting the tip as close as
+possible; ``ik_3link`` returns every (θ0, θ1, θ2) with θ0+θ1+θ2 = φ reaching
+(x, y), elbow down first.
+
+IK answers are judged by what they do: the forward kinematics of each answer
+must reach the target, the set of branches must be complete and in order.
+No particular angle is required where several are right.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .base import (Graded, Mistake, Outcome, Spec, Value, angles_close, compare_allclose, short,
+                   wrap_angle)
+
+# ----------------------------------------------------------------------------- trusted helpers
+
+
+def planar_fk(thetas, lengths):
+    """Tip of a planar arm (the grader's own FK, used to judge IK answers)."""
+    total = np.cumsum(np.asarray(thetas, dtype=float))
+    lengths = np.asarray(lengths, dtype=float)
+    return np.array([np.sum(lengths * np.cos(total)), np.sum(lengths * np.sin(total))])
+
+
+def _ik(name):
+    """kinelib.ik's solver ``name``, or this module's fallback while kinelib.ik is missing."""
+    try:
+        import kinelib.ik as ik
+        return getattr(ik, name)
+    except (ImportError, AttributeError):
+        return _FALLBACKS[name]
+
+
+def fallback_two_link(x, y, L1, L2, slack=1e-12):
+    """Private stand-in for ``kinelib.ik.two_link`` (used only when kinelib.ik is missing)."""
+    c2 = (x * x + y * y - L1 * L1 - L2 * L2) / (2 * L1 * L2)
+    if c2 * c2 > 1 + slack:
+        return []
+    c2 = min(1.0, max(-1.0, c2))
+    out = []
+    for sign in (1, -1):
+        s2 = sign * math.sqrt(max(0.0, 1 - c2 * c2))
+        t1 = math.atan2(s2, c2)
+        t0 = math.atan2(y, x) - math.atan2(s2 * L2, L1 + c2 * L2)
+        out.append((t0, t1))
+    return out
+
+
+def fallback_three_link(x, y, phi, L1, L2, L3):
+    """Private stand-in for ``kinelib.ik.three_link``."""
+    xw, yw = x - L3 * math.cos(phi), y - L3 * math.sin(phi)
+    return [(t0, t1, phi - t0 - t1) for t0, t1 in fallback_two_link(xw, yw, L1, L2)]
+
+
+def fallback_two_link_closest(x, y, L1, L2):
+    """Private stand-in for ``kinelib.ik.two_link_closest``."""
+    r = math.hypot(x, y)
+    target = min(max(r, abs(L1 - L2)), L1 + L2)
+    a = math.atan2(y, x) if r > 0 else 0.0
+    sols = fallback_two_link(target * math.cos(a), target * math.sin(a), L1, L2, slack=1e-9)
+    return sols[0]
+
+
+_FALLBACKS = {
+    "planar_fk": lambda thetas, lengths: tuple(planar_fk(thetas, lengths)),
+    "one_link": lambda x, y, L1: math.atan2(y, x),
+    "two_link": fallback_two_link,
+    "two_link_closest": fallback_two_link_closest,
+    "three_link": fallback_three_link,
+}
+
+
+def closest_distance(x, y, L1, L2):
+    """How close the 2-link tip can get to (x, y)."""
+    r = math.hypot(x, y)
+    return abs(r - min(max(r, abs(L1 - L2)), L1 + L2))
+
+
+# ----------------------------------------------------------------------------- inputs
+
+_LENGTHS = [(10.0, 7.0), (8.0, 8.0), (12.0, 5.0), (6.0, 9.0)]
+
+
+def _polar(r, a):
+    return float(r * math.cos(a)), float(r * math.sin(a))
+
+
+def _fk_cases(rng, n=8):
+    return [(*(float(t) for t in rng.uniform(-np.pi, np.pi, 2)), *_LENGTHS[k % 4]) for k in range(n)]
+
+
+def _one_link_cases(rng, n=8):
+    cases = []
+    for k in range(n):
+        a = rng.uniform(-np.pi, np.pi) if k >= 4 else (k + 0.5) * np.pi / 2  # one per quadrant
+        cases.append((*_polar(rng.uniform(2, 30), a), 10.0))
+    return cases
+
+
+def _two_link_cases(rng, n=8):
+    cases = []
+    for k in range(n):
+        L1, L2 = _LENGTHS[k % 4]
+        a = rng.uniform(-np.pi, np.pi)
+        if k in (2, 6):
+            r = rng.uniform(L1 + L2 + 1, L1 + L2 + 10)       # out of reach
+        else:
+            r = rng.uniform(abs(L1 - L2) + 0.5, L1 + L2 - 0.5)  # two branches
+        if k == 3:
+            a = rng.uniform(np.pi / 2 + 0.1, np.pi - 0.1)    # x < 0: where atan loses the quadrant
+        cases.append((*_polar(r, a), L1, L2))
+    return cases
+
+
+def _closest_cases(rng, n=8):
+    cases = []
+    for k in range(n):
+        L1, L2 = (12.0, 5.0) if k % 2 else (10.0, 7.0)
+        a = rng.uniform(-np.pi, np.pi)
+        kind = k % 4
+        if kind == 0:
+            r = rng.uniform(abs(L1 - L2) + 0.5, L1 + L2 - 0.5)
+        elif kind in (1, 3):
+            r = rng.uniform(L1 + L2 + 1, L1 + L2 + 20)
+        else:
+            r = rng.uniform(0.2, abs(L1 - L2) - 0.5)       # inside the hole
+        cases.append((*_polar(r, a), L1, L2))
+    return cases
+
+
+def _three_link_cases(rng, n=8):
+    cases = []
+    for k in range(n):
+        L1, L2 = _LENGTHS[k % 4]
+        L3 = 3.0
+        phi = float(rng.uniform(-np.pi, np.pi))
+        a = rng.uniform(-np.pi, np.pi)
+        r = rng.uniform(L1 + L2 + 2, L1 + L2 + 10) if k == 5 else rng.uniform(abs(L1 - L2) + 0.5,
+                                                                               L1 + L2 - 0.5)
+        xw, yw = _polar(r, a)
+        cases.append((xw + L3 * math.cos(phi), yw + L3 * math.sin(phi), phi, L1, L2, L3))
+    return cases
+
+
+# ----------------------------------------------------------------------------- judging IK by what it does
+
+
+def _rows(got: Value, width: int):
+    """The student's solutions as an (n, width) array, or None when not of that form."""
+    arr = got.array
+    if arr is None:
+        return None
+    if arr.size == 0:
+        return np.zeros((0, width))
+    if arr.ndim == 1 and arr.shape == (width,):
+        arr = arr.reshape(1, width)
+    if arr.ndim != 2 or arr.shape[1] != width:
+        return None
+    return arr
+
+
+def _tol(*lengths):
+    return 1e-6 * (1 + sum(lengths))
+
+
+def _judge_branches(rows, expected_n, target, lengths, fk_of, branch_sign):
+    """Shared checks of a list of IK solutions: count, reach, elbow-down first."""
+    tol = _tol(*lengths)
+    n = len(rows)
+    if expected_n == 0:
+        if n == 0:
+            return Outcome(True)
+        return Outcome(False, f"the target {short(target)} is out of reach; expected [], "
+                              f"got {n} solution(s)")
+    if n != expected_n:
+        return Outcome(False, f"expected {expected_n} solutions (elbow down, elbow up), got {n}")
+    for k, sol in enumerate(rows):
+        if not np.all(np.isfinite(sol)):
+            return Outcome(False, f"solution {k} contains NaN")
+        tip = fk_of(sol)
+        if np.linalg.norm(tip - target) > tol:
+            return Outcome(False, f"solution {k} {short(sol)} puts the tip at {short(tip)}, "
+                                  f"not at the target {short(target)}")
+    s = [branch_sign(sol) for sol in rows]
+    if n == 2 and not (s[0] >= -1e-9 and s[1] <= 1e-9):
+        return Outcome(False, "the elbow-down solution (sin θ1 ≥ 0) must come first, then elbow up")
+    return Outcome(True)
+
+
+def judge_two_link(args, expected, got: Value) -> Outcome:
+    x, y, L1, L2 = args
+    if got.error or got.is_none or got.unreadable:
+        return Outcome(False, f"got {got.describe()}")
+    rows = _rows(got, 2)
+    if rows is None:
+        return Outcome(False, f"expected a list of (θ0, θ1) pairs, got shape {got.array.shape}")
+    return _judge_branches(rows, len(expected), np.array([x, y]), (L1, L2),
+                           lambda sol: planar_fk(sol, (L1, L2)), lambda sol: math.sin(sol[1]))
+
+
+def judge_three_link(args, expected, got: Value) -> Outcome:
+    x, y, phi, L1, L2, L3 = args
+    if got.error or got.is_none or got.unreadable:
+        return Outcome(False, f"got {got.describe()}")
+    rows = _rows(got, 3)
+    if rows is None:
+        return Outcome(False, f"expected a list of (θ0, θ1, θ2) triples, got shape {got.array.shape}")
+    for k, sol in enumerate(rows):
+        if np.all(np.isfinite(sol)) and not angles_close(np.sum(sol), phi):
+            return Outcome(False, f"solution {k}: θ0+θ1+θ2 = {np.sum(sol):.4g}, the tool angle φ is "
+                                  f"{phi:.4g}")
+    return _judge_branches(rows, len(expected), np.array([x, y]), (L1, L2, L3),
+                           lambda sol: planar_fk(sol, (L1, L2, L3)), lambda sol: math.sin(sol[1]))
+
+
+def judge_closest(args, expected, got: Value) -> Outcome:
+    x, y, L1, L2 = args
+    if got.error or got.is_none or got.unreadable:
+        return Outcome(False, f"got {got.describe()}")
+    arr = got.array.reshape(-1) if got.array.size == 2 else None
+    if arr is None:
+        return Outcome(False, f"expected one (θ0, θ1), got shape {got.array.shape}")
+    if not np.all(np.isfinite(arr)):
+        return Outcome(False, "the answer contains NaN")
+    dist = float(np.linalg.norm(planar_fk(arr, (L1, L2)) - [x, y]))
+    best = closest_distance(x, y, L1, L2)
+    if dist <= best + _tol(L1, L2):
+        return Outcome(True)
+    return Outcome(False, f"the tip ends {dist:.4g} mm from the target; {best:.4g} mm is possible")
+
+
+def judge_one_link(args, expected, got: Value) -> Outcome:
+    if got.error or got.is_none or got.unreadable:
+        return Outcome(False, f"got {got.describe()}")
+    if got.array.size != 1:
+        return Outcome(False, f"expected one angle, got shape {got.array.shape}")
+    value = float(got.array.reshape(-1)[0])
+    if math.isfinite(value) and angles_close(value, expected):
+        return Outcome(True)
+    return Outcome(False, f"the arm points at {math.degrees(value):.4g}°, the target is at "
+                          f"{math.degrees(expected):.4g}°")
+
+
+def same_solutions(expected, got: Value) -> bool:
+    """Same list of solutions (angles modulo 2π, NaN equal to NaN): mistake matching."""
+    exp = np.asarray(expected, dtype=float)
+    arr = got.array
+    if arr is None or arr.size != exp.size:
+        return False
+    if arr.size == 0:
+        return True
+    arr = arr.reshape(exp.shape)
+    both_nan = np.isnan(arr) & np.isnan(exp)
+    diff = np.where(both_nan, 0.0, np.abs(wrap_angle(arr - exp)))
+    return bool(np.all(np.nan_to_num(diff, nan=1.0) < 1e-6))
+
+
+# ----------------------------------------------------------------------------- known mistakes
+
+
+def fk_2link_absolute_angles(theta0, theta1, L1, L2):
+    import numpy as np
+    return (L1 * np.cos(theta0) + L2 * np.cos(theta1), L1 * np.sin(theta0) + L2 * np.sin(theta1))
+
+
+def fk_2link_degrees(theta0, theta1, L1, L2):
+    import numpy as np
+    t0, t01 = np.radians(theta0), np.radians(theta0 + theta1)
+    return (L1 * np.cos(t0) + L2 * np.cos(t01), L1 * np.sin(t0) + L2 * np.sin(t01))
+
+
+def fk_2link_sin_cos_swapped(theta0, theta1, L1, L2):
+    import numpy as np
+    return (L1 * np.sin(theta0) + L2 * np.sin(theta0 + theta1),
+            L1 * np.cos(theta0) + L2 * np.cos(theta0 + theta1))
+
+
+def ik_1link_atan(x, y, L1):
+    import numpy as np
+    return float(np.arctan(y / x))
+
+
+def ik_1link_swapped(x, y, L1):
+    import numpy as np
+    return float(np.arctan2(x, y))
+
+
+def ik_1link_degrees(x, y, L1):
+    import numpy as np
+    return float(np.degrees(np.arctan2(y, x)))
+
+
+def _two_link_branch(x, y, L1, L2, sign):
+    import numpy as np
+    c2 = (x * x + y * y - L1 * L1 - L2 * L2) / (2 * L1 * L2)
+    s2 = sign * np.sqrt(1 - c2 * c2)
+    return (float(np.arctan2(y, x) - np.arctan2(L2 * s2, L1 + L2 * c2)), float(np.arctan2(s2, c2)))
+
+
+def ik_2link_one_branch(x, y, L1, L2):
+    import numpy as np
+    c2 = (x * x + y * y - L1 * L1 - L2 * L2) / (2 * L1 * L2)
+    if c2 * c2 > 1:
+        return []
+    s2 = np.sqrt(1 - c2 * c2)
+    return [(float(np.arctan2(y, x) - np.arctan2(L2 * s2, L1 + L2 * c2)), float(np.arctan2(s2, c2)))]
+
+
+def ik_2link_up_first(x, y, L1, L2):
+    import numpy as np
+    c2 = (x * x + y * y - L1 * L1 - L2 * L2) / (2 * L1 * L2)
+    if c2 * c2 > 1:
+        return []
+    out = []
+    for sign in (-1, 1):
+        s2 = sign * np.sqrt(1 - c2 * c2)
+        out.append((float(np.arctan2(y, x) - np.arctan2(L2 * s2, L1 + L2 * c2)), float(np.arctan2(s2, c2))))
+    return out
+
+
+def ik_2link_atan(x, y, L1, L2):
+    import numpy as np
+    c2 = (x * x + y * y - L1 * L1 - L2 * L2) / (2 * L1 * L2)
+    if c2 * c2 > 1:
+        return []
+    out = []
+    for sign in (1, -1):
+        s2 = sign * np.sqrt(1 - c2 * c2)
+        out.append((float(np.arctan(y / x) - np.arctan2(L2 * s2, L1 + L2 * c2)), float(np.arctan2(s2, c2))))
+    return out
+
+
+def ik_2link_no_reach_test(x, y, L1, L2):
+    import numpy as np
+    c2 = (x * x + y * y - L1 * L1 - L2 * L2) / (2 * L1 * L2)
+    out = []
+    with np.errstate(invalid="ignore"):
+        for sign in (1, -1):
+            s2 = sign * np.sqrt(1 - c2 * c2)
+            out.append((float(np.arctan2(y, x) - np.arctan2(L2 * s2, L1 + L2 * c2)),
+                        float(np.arctan2(s2, c2))))
+    return out
+
+
+def _nan_instead_of_empty(args, expected, got):
+    return len(expected) == 0 and got.array is not None and got.array.size > 0 and \
+        bool(np.any(np.isnan(got.array)))
+
+
+def ik_2link_closest_outer_only(x, y, L1, L2):
+    import numpy as np
+    r = np.hypot(x, y)
+    if r > L1 + L2:
+        x, y = x * (L1 + L2) / r, y * (L1 + L2) / r
+    c2 = (x * x + y * y - L1 * L1 - L2 * L2) / (2 * L1 * L2)
+    with np.errstate(invalid="ignore"):
+        s2 = np.sqrt(1 - min(c2, 1.0) ** 2)
+    return (float(np.arctan2(y, x) - np.arctan2(L2 * s2, L1 + L2 * c2)), float(np.arctan2(s2, c2)))
+
+
+def _no_answer_when_unreachable(args, expected, got):
+    return got.is_none or (got.array is not None and got.array.size == 0)
+
+
+def ik_2link_closest_none(x, y, L1, L2):
+    import numpy as np
+    c2 = (x * x + y * y - L1 * L1 - L2 * L2) / (2 * L1 * L2)
+    if c2 * c2 > 1:
+        return None
+    s2 = np.sqrt(1 - c2 * c2)
+    return (float(np.arctan2(y, x) - np.arctan2(L2 * s2, L1 + L2 * c2)), float(np.arctan2(s2, c2)))
+
+
+def ik_3link_wrist_plus(x, y, phi, L1, L2, L3):
+    import numpy as np
+    xw, yw = x + L3 * np.cos(phi), y + L3 * np.sin(phi)
+    c2 = (xw * xw + yw * yw - L1 * L1 - L2 * L2) / (2 * L1 * L2)
+    if c2 * c2 > 1:
+        return []
+    out = []
+    for sign in (1, -1):
+        s2 = sign * np.sqrt(1 - c2 * c2)
+        t0 = float(np.arctan2(yw, xw) - np.arctan2(L2 * s2, L1 + L2 * c2))
+        t1 = float(np.arctan2(s2, c2))
+        out.append((t0, t1, phi - t0 - t1))
+    return out
+
+
+def ik_3link_one_branch(x, y, phi, L1, L2, L3):
+    import numpy as np
+    xw, yw = x - L3 * np.cos(phi), y - L3 * np.sin(phi)
+    c2 = (xw * xw + yw * yw - L1 * L1 - L2 * L2) / (2 * L1 * L2)
+    if c2 * c2 > 1:
+        return []
+    s2 = np.sqrt(1 - c2 * c2)
+    t0 = float(np.arctan2(yw, xw) - np.arctan2(L2 * s2, L1 + L2 * c2))
+    t1 = float(np.arctan2(s2, c2))
+    return [(t0, t1, phi - t0 - t1)]
+
+
+def ik_3link_absolute_phi(x, y, phi, L1, L2, L3):
+    import numpy as np
+    xw, yw = x - L3 * np.cos(phi), y - L3 * np.sin(phi)
+    c2 = (xw * xw + yw * yw - L1 * L1 - L2 * L2) / (2 * L1 * L2)
+    if c2 * c2 > 1:
+        return []
+    out = []
+    for sign in (1, -1):
+        s2 = sign * np.sqrt(1 - c2 * c2)
+        t0 = float(np.arctan2(yw, xw) - np.arctan2(L2 * s2, L1 + L2 * c2))
+        out.append((t0, float(np.arctan2(s2, c2)), float(phi)))
+    return out
+
+
+# ----------------------------------------------------------------------------- the spec
+
+_ONE_BRANCH = "only one elbow branch (elbow up is missing): return both, elbow down (s2 = +√(1−c2²)) first"
+_ORDER = "the branches are in the wrong order: elbow down (s2 = +√(1−c2²)) first, then elbow up"
+_ATAN = ("atan instead of atan2 loses the quadrant: atan(y/x) cannot tell (x, y) from (−x, −y); "
+         "use atan2(y, x)")
+
+SPEC = Spec(
+    exercise="ex05",
+    title="Inverse kinematics of planar arms",
+    version="1",
+    functions=[
+        Graded(
+            name="fk_2link", points=2, reference="kinelib.ik.planar_fk",
+            expected=lambda t0, t1, L1, L2: tuple(_ik("planar_fk")([t0, t1], [L1, L2])),
+            generate=_fk_cases, public=[(0.0, np.pi / 2, 10.0, 7.0), (np.pi / 4, -np.pi / 4, 8.0, 8.0)],
+            compare=compare_allclose,
+            mistakes=[Mistake("second angle absolute", "θ1 is measured from the first link: the "
+                              "second link points at θ0 + θ1", fk_2link_absolute_angles),
+                      Mistake("degrees", "you used degrees: the angles are radians", fk_2link_degrees),
+                      Mistake("sin and cos swapped", "x uses cos and y uses sin (x = L1 cos θ0 + ...)",
+                              fk_2link_sin_cos_swapped)],
+        ),
+        Graded(
+            name="ik_1link", points=2, reference="kinelib.ik.one_link",
+            expected=lambda x, y, L1: float(_ik("one_link")(x, y, L1)),
+            generate=_one_link_cases, public=[(0.0, 10.0, 10.0), (-3.0, -3.0, 10.0)],
+            compare=judge_one_link, same=lambda e, g: judge_one_link(None, e, g).ok,
+            mistakes=[Mistake("atan instead of atan2", _ATAN, ik_1link_atan),
+                      Mistake("atan2 arguments swapped", "atan2 takes (y, x), in that order",
+                              ik_1link_swapped),
+                      Mistake("degrees", "you returned degrees: the angles are radians", ik_1link_degrees)],
+        ),
+        Graded(
+            name="ik_2link", points=4, reference="kinelib.ik.two_link",
+            expected=lambda x, y, L1, L2: [tuple(map(float, s)) for s in _ik("two_link")(x, y, L1, L2)],
+            generate=_two_link_cases,
+            public=[(10.0, 7.0, 10.0, 7.0), (17.0, 0.0, 10.0, 7.0), (30.0, 0.0, 10.0, 7.0)],
+            compare=judge_two_link, same=same_solutions,
+            mistakes=[Mistake("only one branch", _ONE_BRANCH, ik_2link_one_branch),
+                      Mistake("elbow up first", _ORDER, ik_2link_up_first),
+                      Mistake("atan instead of atan2", _ATAN, ik_2link_atan),
+                      Mistake("no reachability test", "test reachability first: the target is out of "
+                              "reach when c2² > 1, then return []", ik_2link_no_reach_test,
+                              detect=_nan_instead_of_empty)],
+        ),
+        Graded(
+            name="ik_2link_closest", points=3, reference="kinelib.ik.two_link_closest",
+            expected=lambda x, y, L1, L2: tuple(map(float, _ik("two_link_closest")(x, y, L1, L2))),
+            generate=_closest_cases,
+            public=[(10.0, 7.0, 10.0, 7.0), (40.0, 0.0, 10.0, 7.0), (1.0, 1.0, 12.0, 5.0)],
+            compare=judge_closest, same=same_solutions,
+            mistakes=[Mistake("only the outer circle", "the closest point is on the outer circle only "
+                              "when the target is too far; inside the inner hole (r < |L1 − L2|) it is "
+                              "on the inner circle, with the elbow folded back",
+                              ik_2link_closest_outer_only),
+                      Mistake("no answer when out of reach", "always return one (θ0, θ1): when the "
+                              "target is out of reach, aim at the closest reachable point",
+                              ik_2link_closest_none, detect=_no_answer_when_unreachable)],
+        ),
+        Graded(
+            name="ik_3link", points=4, reference="kinelib.ik.three_link",
+            expected=lambda *a: [tuple(map(float, s)) for s in _ik("three_link")(*a)],
+            generate=_three_link_cases,
+            public=[(13.0, 7.0, 0.0, 10.0, 7.0, 3.0), (0.0, 20.0, np.pi / 2, 10.0, 7.0, 3.0)],
+            compare=judge_three_link, same=same_solutions,
+            mistakes=[Mistake("wrist on the wrong side", "the wrist is at the target minus the tool: "
+                              "(x − L3 cos φ, y − L3 sin φ)", ik_3link_wrist_plus),
+                      Mistake("only one branch", _ONE_BRANCH, ik_3link_one_branch),
+                      Mistake("θ2 = φ", "φ is the tool's absolute angle: θ2 = φ − θ0 − θ1",
+                              ik_3link_absolute_phi)],
+            off_limits=("kinelib.ik.two_link",),
+        ),
+    ],
+)

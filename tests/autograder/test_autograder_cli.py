@@ -1,0 +1,148 @@
+"""The command line: exit codes, report formats (JSON, Gradescope, CSV), the journal; and check()."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from _ag_helpers import REPO, solution_path
+from autograder import check
+from autograder.cli import main
+
+
+def run(*args, cwd=REPO):
+    return subprocess.run([sys.executable, "-m", "autograder", *args], cwd=cwd, capture_output=True,
+                          text=True, timeout=120)
+
+
+@pytest.mark.parametrize("args", [
+    ["does-not-exist.py"],
+    [solution_path("ex01"), "--exercise", "ex42"],
+    [solution_path("ex01"), "--exercise", "nonsense"],
+    [solution_path("ex01"), "--jobs", "0"],
+    [],
+    [solution_path("ex01"), "--bogus-option"],
+])
+def test_usage_errors_exit_2(args, capsys):
+    assert main(args) == 2
+
+
+def test_exercise_cannot_be_inferred_is_a_usage_error(tmp_path):
+    p = tmp_path / "answers.py"
+    p.write_text("def rot_z(t):\n    return t\n")
+    proc = run(str(p))
+    assert proc.returncode == 2 and "which exercise" in proc.stderr
+
+
+def test_exercise_from_notebook_metadata_and_file_name(tmp_path):
+    src = open(solution_path("ex01"), encoding="utf-8").read().replace("# exercise: ex01", "")
+    nb = {"cells": [{"cell_type": "code", "metadata": {}, "outputs": [], "execution_count": None, "source": src}],
+          "metadata": {"kinelib": {"exercise": "ex01"}}, "nbformat": 4, "nbformat_minor": 5}
+    (tmp_path / "mine.ipynb").write_text(json.dumps(nb))
+    (tmp_path / "ex01_alice.py").write_text(src)
+    out = tmp_path / "r.json"
+    proc = run(str(tmp_path / "mine.ipynb"), str(tmp_path / "ex01_alice.py"), "--json", str(out), "--no-cache")
+    assert proc.returncode == 0, proc.stderr
+    data = json.loads(out.read_text())
+    assert isinstance(data, list) and [d["exercise"] for d in data] == ["ex01", "ex01"]
+    assert all(d["score"] == d["max_score"] == 10 for d in data)
+
+
+def test_exit_zero_and_json_for_one_submission(tmp_path):
+    out = tmp_path / "r.json"
+    proc = run(solution_path("ex03"), "--json", str(out), "--no-cache", "--seed", "5")
+    assert proc.returncode == 0
+    data = json.loads(out.read_text())
+    assert set(data) >= {"score", "max_score", "tests"}
+    assert all(set(t) >= {"name", "score", "max_score", "output"} for t in data["tests"])
+    assert data["seed"] == 5 and "score 10 / 10" in proc.stdout
+
+
+def test_gradescope_results_schema(tmp_path):
+    broken = tmp_path / "ex01_broken.py"
+    broken.write_text(open(solution_path("ex01"), encoding="utf-8").read()
+                      + "\ndef rot_z(theta):\n    raise RuntimeError('oops')\n")
+    out = tmp_path / "results.json"
+    assert run(str(broken), "--gradescope", str(out), "--no-cache").returncode == 0
+    data = json.loads(out.read_text())
+    assert set(data) == {"score", "execution_time", "output", "visibility", "stdout_visibility", "tests"}
+    assert isinstance(data["score"], float) and isinstance(data["execution_time"], (int, float))
+    assert data["visibility"] in ("visible", "hidden", "after_due_date", "after_published")
+    assert data["stdout_visibility"] in ("visible", "hidden", "after_due_date", "after_published")
+    for t in data["tests"]:
+        assert set(t) == {"name", "score", "max_score", "status", "output", "visibility"}
+        assert t["status"] in ("passed", "failed")
+        assert isinstance(t["score"], float) and isinstance(t["max_score"], float)
+    statuses = {t["name"]: t["status"] for t in data["tests"]}
+    assert statuses["rot_z"] == "failed" and statuses["translate"] == "passed"
+    assert data["score"] == sum(t["score"] for t in data["tests"]) == 7.0
+
+
+def test_csv_gradebook_one_row_per_submission(tmp_path):
+    out = tmp_path / "grades.csv"
+    assert run(solution_path("ex01"), solution_path("ex05"), "--csv", str(out), "--no-cache").returncode == 0
+    rows = list(csv.DictReader(io.StringIO(out.read_text())))
+    assert len(rows) == 2 and float(rows[0]["score"]) == 10 and float(rows[1]["score"]) == 15
+
+
+def test_journal_keeps_results_and_a_rerun_skips_them(tmp_path):
+    cache = tmp_path / "cache"
+    first = run(solution_path("ex01"), solution_path("ex03"), "--cache-dir", str(cache), "--jobs", "2")
+    assert first.returncode == 0 and len(os.listdir(cache)) == 2
+    for f in os.listdir(cache):   # tamper with a journal entry: a rerun must reuse it, not regrade
+        p = cache / f
+        d = json.loads(p.read_text())
+        d["notes"] = ["from the journal"]
+        p.write_text(json.dumps(d))
+    again = run(solution_path("ex01"), solution_path("ex03"), "--cache-dir", str(cache))
+    assert again.stdout.count("from the journal") == 2
+    other_seed = run(solution_path("ex01"), "--cache-dir", str(cache), "--seed", "9")
+    assert "from the journal" not in other_seed.stdout and len(os.listdir(cache)) == 3
+
+
+def test_check_one_function_prints_the_named_mistake(capsys):
+    import numpy as np
+
+    def rot_z(theta):
+        c, s = np.cos(theta), np.sin(theta)
+        return np.array([[c, s, 0, 0], [-s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+
+    results = check("ex01", rot_z)
+    out = capsys.readouterr().out
+    assert "transpose of the active rotation" in out and "input: rot_z(" in out
+    assert results["rot_z"].score == 0
+
+
+def test_check_not_implemented_does_not_raise(capsys):
+    def rot_x(theta):
+        raise NotImplementedError
+
+    assert check("ex01", rot_x) == {"rot_x": None}
+    assert "rot_x: not implemented yet" in capsys.readouterr().out
+
+
+def test_check_finds_functions_in_the_callers_globals(capsys):
+    scope = {"check": check}
+    exec(open(solution_path("ex05"), encoding="utf-8").read(), scope)
+    exec("results = check('ex05')", scope)
+    out = capsys.readouterr().out
+    assert set(scope["results"]) == {"fk_2link", "ik_1link", "ik_2link", "ik_2link_closest", "ik_3link"}
+    assert out.count("public cases pass") == 5
+
+
+def test_check_says_kinelib_is_off_limits(capsys):
+    import kinelib
+
+    def translate(dx, dy, dz):
+        return kinelib.translate(dx, dy, dz)
+
+    results = check("ex01", translate)
+    assert results["translate"].score == 0
+    assert "off limits" in capsys.readouterr().out
+    assert kinelib.translate(1, 2, 3)[0, 3] == 1   # kinelib itself is restored afterwards

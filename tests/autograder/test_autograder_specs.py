@@ -1,0 +1,82 @@
+"""Specs: every reference solution scores full marks, every known mistake partial credit with its name."""
+
+from __future__ import annotations
+
+import os
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+import pytest
+
+from _ag_helpers import all_mistakes, mistake_source, solution_path, solved_exercises
+from autograder import specs
+from autograder.runner import grade
+from autograder.specs.base import Raised, Value, compare_pose, same_allclose
+
+EXERCISES = specs.available()
+SOLVED = solved_exercises()
+
+
+def test_registry_finds_the_spec_modules():
+    assert {"ex01", "ex03", "ex05"} <= set(EXERCISES)
+    with pytest.raises(KeyError):
+        specs.load("ex99")
+
+
+@pytest.mark.parametrize("exercise", EXERCISES)
+def test_cases_are_seeded_and_reproducible(exercise):
+    spec = specs.load(exercise)
+    a, b, c = spec.cases(1), spec.cases(1), spec.cases(2)
+    for name in a:
+        assert repr(a[name]) == repr(b[name])
+    assert any(repr(a[n]) != repr(c[n]) for n in a)
+    public = spec.cases(1, public_only=True)
+    assert all(len(public[g.name]) == len(g.public) for g in spec.functions)
+
+
+@pytest.mark.parametrize("exercise", SOLVED)
+def test_reference_solution_scores_full_marks(exercise):
+    report = grade(solution_path(exercise), seed=7)
+    assert report.score == report.max_score, report.to_dict()
+    assert all(t.status == "passed" for t in report.tests)
+
+
+@pytest.fixture(scope="module")
+def mistake_reports(tmp_path_factory):
+    """Grade one submission per known mistake (the solution with one function replaced), two at a time."""
+    d = tmp_path_factory.mktemp("mistakes")
+    items = all_mistakes()
+
+    def run(item):
+        exercise, function, m = item
+        path = os.path.join(d, f"{exercise}_{function}_{m.wrong.__name__}.py")
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(mistake_source(exercise, function, m))
+        return item, grade(path, seed=3)
+
+    with ThreadPoolExecutor(2) as pool:
+        return {(e, f, m.name): r for (e, f, m), r in pool.map(run, items)}
+
+
+@pytest.mark.parametrize("exercise,function,mistake", all_mistakes(),
+                         ids=[f"{e}-{f}-{m.wrong.__name__}" for e, f, m in all_mistakes()])
+def test_known_mistake_gets_partial_credit_and_its_name(mistake_reports, exercise, function, mistake):
+    report = mistake_reports[(exercise, function, mistake.name)]
+    test = {t.name: t for t in report.tests}[function]
+    assert test.score < test.max_score
+    assert 0 < report.score < report.max_score
+    assert test.mistake == mistake.name
+    assert mistake.hint in test.output
+    assert "input:" in test.output and "expected:" in test.output and "received:" in test.output
+
+
+def test_pose_comparison_reports_angle_and_translation():
+    T = np.eye(4)
+    c, s = np.cos(0.1), np.sin(0.1)
+    U = np.array([[c, -s, 0, 1], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+    out = compare_pose((), T, Value(array=U))
+    assert not out.ok and "5.73°" in out.detail and "translation off by 1 mm" in out.detail
+    assert compare_pose((), T, Value(array=T + 1e-9)).ok
+    assert not compare_pose((), Raised("ValueError"), Value(array=T)).ok
+    assert compare_pose((), Raised("ValueError"), Value(error=["ValueError", "Exception"])).ok
+    assert same_allclose(np.eye(3), Value(array=np.eye(3)))
