@@ -86,10 +86,6 @@ def main(argv):
         print(f"unknown command {command!r}\n{__doc__}", file=sys.stderr)
         return 2
     setup()
-    env = dict(os.environ, MPLBACKEND=os.environ.get("MPLBACKEND", "Agg") if command == "test" else
-               os.environ.get("MPLBACKEND", ""))
-    if not env["MPLBACKEND"]:
-        del env["MPLBACKEND"]
     if command == "lab":
         return run([PY, "-m", "jupyter", "lab", "lectures/01_homogeneous_coordinates.ipynb", *argv[1:]])
     if command == "grade":
@@ -98,6 +94,11 @@ def main(argv):
     if command == "test":
         status = 0
         for args in TEST_RUNS:
+            env = dict(os.environ)
+            if "--nbval" in args or "--nbval-lax" in args:
+                env.pop("MPLBACKEND", None)  # the kernel's inline backend draws the committed figures
+            else:
+                env["MPLBACKEND"] = "Agg"  # no windows from the library tests
             code = run([PY, *args, *argv[1:]], env=env)
             # 5 = nothing collected (a folder still without notebooks): not a failure of what exists
             status = status or (0 if code == 5 else code)

@@ -139,6 +139,8 @@ def _bwrap_args(scratch: str) -> list:
         elif os.path.isdir(top):
             args += ["--ro-bind", top, top]
     args += ["--ro-bind", "/etc", "/etc"]
+    # /tmp first: the Python roots bound below may live under /tmp (a CI clone, say)
+    args += ["--dev", "/dev", "--proc", "/proc", "--tmpfs", "/tmp"]
     made = {"/", "/usr", "/etc", "/tmp", "/dev", "/proc"}
     for root in _python_roots():
         parts = root.strip("/").split("/")
@@ -149,8 +151,7 @@ def _bwrap_args(scratch: str) -> list:
                 made.add(d)
         args += ["--ro-bind", root, root]
         made.add(root)
-    args += ["--dev", "/dev", "--proc", "/proc", "--tmpfs", "/tmp",
-             "--bind", scratch, SANDBOX_DIR, "--chdir", SANDBOX_DIR]
+    args += ["--bind", scratch, SANDBOX_DIR, "--chdir", SANDBOX_DIR]
     return args
 
 

@@ -81,6 +81,8 @@ def cozmo() -> KinematicTree:
     ``world`` pose; ``lift_attach`` follows the shoulder with gain −1 so the
     four-bar keeps the lift level.  Limits: shoulder asin(−13/66) ..
     asin(47/66) (the SDK's lift heights 32 .. 92 mm), head −25° .. 44.5°.
+    The rounded −11.36° and 45.41° lie just *outside* the shoulder's limits
+    (−11.3598°, 45.4078°): take the ends from ``tree.limits()``.
 
     Not modelled, because no source gives them (``reference/robots.md``): the
     cliff detector, the IR headlight, the lift's bottom edge and the wheel

@@ -376,7 +376,10 @@ def _run(problem, q, method, max_iter, tol, rot_tol, damping, step_tol):
 def _damped_step(J, g, lam, eye):
     """``(JᵀJ + λI)⁻¹ Jᵀe`` for a batch (g = Jᵀe)."""
     A = np.einsum("nmi,nmj->nij", J, J) + lam[:, None, None] * eye
-    return np.linalg.solve(A, g[..., None])[..., 0]
+    try:
+        return np.linalg.solve(A, g[..., None])[..., 0]
+    except np.linalg.LinAlgError:  # damping 0 at a singularity: the pseudo-inverse (Gauss-Newton) step
+        return (np.linalg.pinv(A) @ g[..., None])[..., 0]
 
 
 def solve(tree, frame, target, q0=None, method="lm", *, joints=None, tol=1e-6, rot_tol=1e-6,

@@ -378,7 +378,7 @@ def cozmo_lift_for_height(height):
 def cozmo_head_look_at(target, tree=None):
     """Cozmo's head angle pointing the camera at a point, exact with the camera's offset.
 
-    The camera sits 15 mm ahead of and 7.5 mm above the head pivot, so
+    The camera sits 15 mm ahead of and 7.5 mm below the head pivot, so
     ``atan2`` of the target is not the answer; :func:`_aim` turns the
     offset optical axis through the point.  Cozmo has no pan joint: for a
     point off to the side the head angle puts it on the image's middle row
@@ -538,7 +538,9 @@ def cozmo_approach(target, pose=(0.0, 0.0, 0.0), offset=(0.0, 0.0, 0.0), drive=T
     base = cor1 - np.array([ch * cor_b[0] - sh * cor_b[1], sh * cor_b[0] + ch * cor_b[1]])
     new_pose = np.array([base[0], base[1], heading])
     q_all = {"shoulder": q, "world": new_pose}
-    reached = tree.transform("lift_attach", "world", q_all, limits="ignore") @ np.append(off, 1.0)
+    # the offset is in the base frame's axes (forward, left, up), not the lift_attach frame's
+    lift_in_base = tree.position("lift_attach", q_all, limits="ignore") + off
+    reached = tree.transform("base", "world", q_all, limits="ignore") @ np.append(lift_in_base, 1.0)
     residual = float(np.linalg.norm(reached[:3] - o))
     ok = residual <= 1e-6
     why = None if ok else ("no exact solution (the lift's height range, or the offset, cannot match the "

@@ -152,3 +152,11 @@ def test_cozmo_follower_joint(robot):
 def test_error_paths(robot, call, err):
     with pytest.raises(err):
         call(robot)
+
+
+def test_undamped_dls_at_a_singular_start_takes_a_pseudo_inverse_step():
+    """damping=0 from the straight arm (JᵀJ singular) must not raise; it still converges."""
+    arm = planar_arm([100, 60])
+    r = ik.solve(arm, "J2", [80, 90, 0], method="dls", damping=0)
+    assert r.success and r.residual < 1e-6
+    assert np.allclose(arm.position("J2", r.q), [80, 90, 0], atol=1e-6)

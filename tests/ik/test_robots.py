@@ -137,3 +137,14 @@ def test_cozmo_approach_exact_and_closest():
 def test_error_paths(call, err):
     with pytest.raises(err):
         call()
+
+
+@pytest.mark.parametrize("target, offset", [((300, 150, 22), (22, 0, 14)), ((300, 150, 8), (22, 10, 0))])
+def test_cozmo_approach_offset_is_in_base_axes(target, offset):
+    """The lift_attach point plus the offset (base-frame axes) lands on the target."""
+    r = ik.cozmo_approach(target, pose=(0, 0, 0), offset=offset)
+    assert r.success and r.residual < 1e-6
+    tree = cozmo()
+    lift = tree.position("lift_attach", r.q) + np.asarray(offset, float)
+    world = tree.transform("base", "world", r.q) @ np.append(lift, 1.0)
+    assert np.allclose(world[:3], target, atol=1e-6)
