@@ -8,6 +8,7 @@ when interrupted (the finished results are kept in the journal).
 from __future__ import annotations
 
 import argparse
+import functools
 import hashlib
 import json
 import os
@@ -73,11 +74,24 @@ def _plan(args) -> list:
     return plan
 
 
+@functools.lru_cache(maxsize=None)
+def _code_fingerprint() -> str:
+    """A hash of the grader's and kinelib's sources: a cached result is reused only by the same code."""
+    h = hashlib.sha256(GRADER_VERSION.encode())
+    here = os.path.dirname(os.path.abspath(__file__))
+    for root in (here, os.path.join(os.path.dirname(here), "kinelib")):
+        for folder, _, files in sorted(os.walk(root)):
+            for name in sorted(f for f in files if f.endswith(".py")):
+                with open(os.path.join(folder, name), "rb") as f:
+                    h.update(name.encode() + f.read())
+    return h.hexdigest()[:16]
+
+
 def _journal_key(path, exercise, seed, limits) -> str:
     with open(path, "rb") as f:
         digest = hashlib.sha256(f.read()).hexdigest()
     spec = specs.load(exercise)
-    parts = [digest, exercise, str(seed), spec.version, GRADER_VERSION,
+    parts = [digest, exercise, str(seed), spec.version, _code_fingerprint(),
              f"{limits.load_seconds}/{limits.function_seconds}"]
     return hashlib.sha256("|".join(parts).encode()).hexdigest()[:32]
 

@@ -382,7 +382,13 @@ def score_function(g, case_results, public_count: int, max_shown: int = 3) -> Te
         lines.append(f"no credit: your {g.name} calls {', '.join(used_own)}, kinelib's version of this very "
                      f"function, which is off limits here; write it yourself")
     failing = [c for c in case_results if not c.outcome.ok]
-    if failing:
+    reasons = {c.outcome.detail for c in failing if c.value is None}
+    if failing and not passed and len(reasons) == 1 and all(c.value is None for c in failing):
+        # one cause for every case (not defined, a crash while loading): say it once
+        c = failing[0]
+        lines.append(f"no case got an answer: {reasons.pop()}")
+        lines.append(f"- for example: {describe_args(g.name, c.args)}, expected {short(c.expected)}")
+    elif failing:
         m = _match_mistake(g, failing)
         if m is not None:
             mistake = m.name
