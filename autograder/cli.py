@@ -1,4 +1,5 @@
-"""``kinegrade SUBMISSION... [--exercise ID] [--json FILE] [--gradescope FILE] [--csv FILE] [--jobs N] [--seed N]``.
+"""``kinegrade SUBMISSION... [--exercise ID] [--json FILE] [--gradescope FILE] [--csv FILE] [--html FILE]
+[--jobs N] [--seed N]``.
 
 Exit status: 0 whenever grading ran (whatever the scores), 2 for a usage
 error (unknown exercise, missing file, exercise not known for a file), 130
@@ -38,6 +39,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--json", metavar="FILE", help="write the results as JSON")
     p.add_argument("--gradescope", metavar="FILE", help="write Gradescope's results.json")
     p.add_argument("--csv", metavar="FILE", help="write a gradebook, one row per submission")
+    p.add_argument("--html", metavar="FILE", help="write one self-contained HTML page: scores, tests, "
+                   "feedback and pictures of failing cases (needs matplotlib)")
     p.add_argument("--jobs", type=int, default=1, metavar="N", help="grade N submissions at once")
     p.add_argument("--seed", type=int, default=0, metavar="N", help="seed of the hidden cases (default 0)")
     p.add_argument("--time-limit", type=float, default=None, metavar="S",
@@ -100,16 +103,26 @@ def _journal_read(cache_dir, key):
     try:
         with open(os.path.join(cache_dir, key + ".json"), encoding="utf-8") as f:
             from .runner import Report
-            return Report.from_dict(json.load(f))
+            d = json.load(f)
+            rep = Report.from_dict(d)
     except (OSError, ValueError, KeyError, TypeError):
         return None
+    failing = d.get("html_cases") if isinstance(d, dict) else None
+    if isinstance(failing, dict):  # the failing cases as plain numbers, for --html's pictures
+        for t in rep.tests:
+            cases = failing.get(t.name)
+            if isinstance(cases, list):
+                t.failing = [c for c in cases[:3] if isinstance(c, dict)]
+    return rep
 
 
 def _journal_write(cache_dir, key, rep) -> None:
     os.makedirs(cache_dir, exist_ok=True)
     tmp = os.path.join(cache_dir, f".{key}.{os.getpid()}.{threading.get_ident()}.tmp")
     with open(tmp, "w", encoding="utf-8") as f:
-        json.dump(rep.to_dict(), f)
+        from .html import plain_cases  # no matplotlib: plain numbers only
+        cases = {t.name: plain_cases(t) for t in rep.tests if t.failing}
+        json.dump({**rep.to_dict(), "html_cases": cases}, f)
     os.replace(tmp, os.path.join(cache_dir, key + ".json"))
 
 
@@ -205,6 +218,9 @@ def main(argv=None) -> int:
         _write(args.gradescope, reports.as_gradescope(results))
     if args.csv:
         _write(args.csv, reports.as_csv(results))
+    if args.html:
+        from . import html as html_report  # imports matplotlib (Agg), only for --html
+        _write(args.html, html_report.render(results))
     if not args.quiet:
         print("\n\n".join(reports.text(r) for r in results))
     return 0

@@ -59,6 +59,8 @@ class TestResult:
     mistake: str | None = None
     off_limits: list = field(default_factory=list)
     public: int = 0
+    #: Up to 3 failing (args, expected, Value) for ``--html``'s pictures; not in --json/--gradescope.
+    failing: list = field(default_factory=list, repr=False, compare=False)
 
     @property
     def status(self) -> str:
@@ -405,7 +407,8 @@ def score_function(g, case_results, public_count: int, max_shown: int = 3) -> Te
         if len(failing) > max_shown:
             lines.append(f"- ... and {len(failing) - max_shown} more failing case(s)")
     return TestResult(g.name, score, float(g.points), passed, total, "\n".join(lines), mistake,
-                      used_own, public_count)
+                      used_own, public_count,
+                      [(c.args, c.expected, c.value) for c in failing[:max_shown]])
 
 
 def _spec_or_error(exercise):
