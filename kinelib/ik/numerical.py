@@ -411,7 +411,9 @@ def solve(tree, frame, target, q0=None, method="lm", *, joints=None, tol=1e-6, r
         Extra attempts from random joint values inside the limits (seeded by
         ``seed``) for the targets that did not converge; the best attempt wins.
     damping : float, optional
-        Scales the damping λ (relative to the mean diagonal of JᵀJ).
+        Scales the damping term added to JᵀJ (λ² in lecture 7's notation),
+        which starts at 1e-3 ("lm") or 1e-2 ("dls") times the mean diagonal of
+        JᵀJ; 0 gives the undamped Gauss-Newton step.
     orientation_weight : float, optional
         mm per radian when a pose is asked for (default: the chain's length).
 

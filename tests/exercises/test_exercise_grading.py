@@ -1,0 +1,157 @@
+"""The exercise notebooks through the grader (kinegrade, in its sandbox).
+
+- every solution notebook scores full marks, every blank exercise notebook scores 0, without a crash;
+- every known mistake of every graded function, pasted into the solution (a ``.py`` submission made
+  of the solution's code cells with the wrong version appended, overriding the right one), is named
+  by the grader's feedback for that function, and costs points.
+
+All submissions of a kind are graded in one ``kinegrade --jobs 2`` batch (module-scoped fixtures),
+so the whole file takes well under a minute.
+"""
+
+from __future__ import annotations
+
+import inspect
+import json
+import re
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import nbformat
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+
+from autograder import specs  # noqa: E402
+
+SOLUTIONS = sorted((ROOT / "solutions").glob("[0-9][0-9]_*.ipynb"))
+EXERCISE_OF = {p.name: nbformat.read(p, 4).metadata["kinelib"]["exercise"] for p in SOLUTIONS}
+
+
+def kinegrade(paths, out: Path, *extra) -> list[dict]:
+    """Grade ``paths`` in one batch; the parsed JSON reports, in order."""
+    cmd = [sys.executable, "-m", "autograder", *map(str, paths), "--json", str(out), "--jobs", "2",
+           "--no-cache", "--quiet", *extra]
+    proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    data = json.loads(out.read_text())
+    return data if isinstance(data, list) else [data]
+
+
+# ----------------------------------------------------------------------------- solutions and blanks
+
+
+@pytest.fixture(scope="module")
+def solution_reports(tmp_path_factory):
+    reports = kinegrade(SOLUTIONS, tmp_path_factory.mktemp("solutions") / "out.json")
+    return {Path(r["submission"]).name: r for r in reports}
+
+
+@pytest.fixture(scope="module")
+def blank_reports(tmp_path_factory):
+    paths = [ROOT / "exercises" / p.name for p in SOLUTIONS]
+    reports = kinegrade(paths, tmp_path_factory.mktemp("blanks") / "out.json")
+    return {Path(r["submission"]).name: r for r in reports}
+
+
+def test_there_are_seven_exercises():
+    assert sorted(EXERCISE_OF.values()) == [f"ex0{k}" for k in range(1, 8)]
+    assert all(e in specs.available() for e in EXERCISE_OF.values())
+
+
+@pytest.mark.parametrize("name", [p.name for p in SOLUTIONS])
+def test_solution_scores_full_marks(solution_reports, name):
+    report = solution_reports[name]
+    assert report["error"] is None
+    assert report["exercise"] == EXERCISE_OF[name]
+    spec = specs.load(report["exercise"])
+    assert {t["name"] for t in report["tests"]} == {g.name for g in spec.functions}
+    failing = {t["name"]: t["output"] for t in report["tests"] if t["score"] != t["max_score"]}
+    assert not failing, failing
+    assert report["score"] == report["max_score"] == spec.max_score
+
+
+@pytest.mark.parametrize("name", [p.name for p in SOLUTIONS])
+def test_blank_exercise_scores_zero(blank_reports, name):
+    report = blank_reports[name]
+    assert report["error"] is None
+    spec = specs.load(EXERCISE_OF[name])
+    assert {t["name"] for t in report["tests"]} == {g.name for g in spec.functions}
+    assert report["score"] == 0
+    # the blank functions exist and raise NotImplementedError: the feedback says so
+    for t in report["tests"]:
+        assert "NotImplementedError" in t["output"] or SANDBOX_SYMPY in t["output"], t
+
+
+# ----------------------------------------------------------------------------- known mistakes
+
+
+def _solution_code(path: Path) -> str:
+    """The solution's code cells as a .py file: no pictures (cells tagged solution), no self-checks."""
+    nb = nbformat.read(path, 4)
+    cells = []
+    for cell in nb.cells:
+        if cell.cell_type != "code" or "solution" in cell.metadata.get("tags", []):
+            continue
+        source = "\n".join(line for line in cell.source.splitlines() if not line.startswith("check("))
+        if "matplotlib" in source:
+            continue
+        cells.append(source)
+    return "\n\n\n".join(cells)
+
+
+def _wrong_source(fn, name: str) -> str:
+    """The wrong version's source under the graded name, with the module helpers it calls."""
+    module = sys.modules[fn.__module__]
+    helpers = []
+    for used in fn.__code__.co_names:
+        obj = getattr(module, used, None)
+        if inspect.isfunction(obj) and obj.__module__ == fn.__module__ and obj is not fn:
+            helpers.append(textwrap.dedent(inspect.getsource(obj)))
+    source = textwrap.dedent(inspect.getsource(fn))
+    source = re.sub(rf"^def {re.escape(fn.__name__)}\(", f"def {name}(", source, count=1, flags=re.M)
+    return "\n\n".join(helpers + [source])
+
+
+def _mistake_cases():
+    out = []
+    for path in SOLUTIONS:
+        spec = specs.load(EXERCISE_OF[path.name])
+        for g in spec.functions:
+            for k, m in enumerate(g.mistakes):
+                out.append((path.name, spec.exercise, g.name, k, m.name))
+    return out
+
+
+MISTAKES = _mistake_cases()
+
+
+@pytest.fixture(scope="module")
+def mistake_reports(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("mistakes")
+    paths = []
+    for nb_name, exercise, fn_name, k, _ in MISTAKES:
+        spec = specs.load(exercise)
+        m = spec.function(fn_name).mistakes[k]
+        code = _solution_code(ROOT / "solutions" / nb_name)
+        path = folder / f"{exercise}_{fn_name}_{k}.py"
+        path.write_text(f"# exercise: {exercise}\n{code}\n\n\n# the known mistake, overriding the solution\n"
+                        f"{_wrong_source(m.wrong, fn_name)}\n")
+        paths.append(path)
+    reports = kinegrade(paths, folder / "out.json")
+    return {Path(r["submission"]).stem: r for r in reports}
+
+
+@pytest.mark.parametrize("nb_name, exercise, fn_name, k, mistake", MISTAKES,
+                         ids=[f"{e}-{f}-{m}" for _, e, f, _, m in MISTAKES])
+def test_known_mistake_is_named(mistake_reports, nb_name, exercise, fn_name, k, mistake):
+    report = mistake_reports[f"{exercise}_{fn_name}_{k}"]
+    assert report["error"] is None
+    tests = {t["name"]: t for t in report["tests"]}
+    assert tests[fn_name]["mistake"] == mistake, tests[fn_name]["output"]
+    assert tests[fn_name]["score"] < tests[fn_name]["max_score"]
+    hint = specs.load(exercise).function(fn_name).mistakes[k].hint
+    assert hint in tests[fn_name]["output"]

@@ -1,0 +1,168 @@
+"""The exercise specs ex02, ex04, ex06, ex07 on their own, without the sandbox.
+
+- ex02 (symbolic): the solution and every known mistake, graded in this process the way the sandbox
+  does it (call with sympy symbols, substitute ``points_at`` into the result, compare in the grader):
+  this checks the spec even where the sandbox cannot import sympy yet;
+- the trusted helpers of ex06 agree with kinelib.ik's solvers on the exercise's own cases;
+- the references of ex04 reproduce the checked poses of ``shared/reference/robots.md``;
+- hidden cases are reproducible (same seed, same cases) and differ between seeds.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from pathlib import Path
+
+import nbformat
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+
+from autograder import _child, runner, specs, wire  # noqa: E402
+from autograder.specs import ex04, ex06  # noqa: E402
+
+
+def solution_namespace(name):
+    """The solution notebook's definitions (pictures and self-checks left out)."""
+    nb = nbformat.read(ROOT / "solutions" / name, 4)
+    ns: dict = {}
+    for cell in nb.cells:
+        if cell.cell_type != "code" or "solution" in cell.metadata.get("tags", []):
+            continue
+        source = "\n".join(line for line in cell.source.splitlines() if not line.startswith("check("))
+        if "matplotlib" not in source:
+            exec(compile(source, name, "exec"), ns)
+    return ns
+
+
+def grade_symbolic(g, fn, seed=0):
+    """Grade one ex02 function in this process, as the sandbox would: a TestResult."""
+    spec = specs.load("ex02")
+    results = []
+    for a in spec.cases(seed)[g.name]:
+        c = runner.CaseResult(tuple(a), g.expected_value(a))
+        try:
+            value = fn(*_child.decode(wire.encode(list(a)), np))
+            value = _child.evaluate_symbolic(value, g.points_at(a), np)
+            c.value = wire.read_value(json.loads(json.dumps(_child.encode_value(value, np))))
+        except Exception as exc:  # noqa: BLE001
+            c.value = wire.read_value(_child._error(exc))
+        c.used = []
+        results.append(c)
+    return runner.score_function(g, results, len(g.public))
+
+
+@pytest.fixture(scope="module")
+def ex02_solution():
+    return solution_namespace("02_symbolic_transforms.ipynb")
+
+
+EX02 = specs.load("ex02")
+
+
+@pytest.mark.parametrize("name", [g.name for g in EX02.functions])
+def test_ex02_solution_full_marks_in_process(ex02_solution, name):
+    g = EX02.function(name)
+    r = grade_symbolic(g, ex02_solution[name])
+    assert r.score == r.max_score, r.output
+
+
+@pytest.mark.parametrize("name, k", [(g.name, k) for g in EX02.functions for k in range(len(g.mistakes))],
+                         ids=[f"{g.name}-{m.name}" for g in EX02.functions for m in g.mistakes])
+def test_ex02_mistake_named_in_process(name, k):
+    g = EX02.function(name)
+    r = grade_symbolic(g, g.mistakes[k].wrong)
+    assert r.mistake == g.mistakes[k].name, r.output
+    assert r.score == 0
+
+
+def test_ex02_answer_in_global_symbols_fails_the_hidden_case(ex02_solution):
+    """An answer that ignores its arguments and uses the notebook's symbols passes only the public case."""
+    import sympy as sp
+
+    theta, px, py = sp.symbols("theta p_x p_y", real=True)
+    g = EX02.function("rotate_about_sym")
+    r = grade_symbolic(g, lambda a, b, c: ex02_solution["rotate_about_sym"](px, py, theta))
+    assert r.passed == 1 and r.total == 2
+
+
+def test_ex02_numbers_instead_of_symbols_fail():
+    g = EX02.function("dh_sym")
+    r = grade_symbolic(g, lambda d, theta, r, alpha: np.eye(4))
+    assert r.score == 0
+
+
+# ----------------------------------------------------------------------------- ex06 against kinelib.ik
+
+EX06 = specs.load("ex06")
+
+
+def test_ex06_head_agrees_with_kinelib():
+    import kinelib.ik as ik
+    for seed in range(3):
+        for x, z in EX06.cases(seed)["head_angle_to_look_at"]:
+            assert math.isclose(ex06.expected_head_angle(x, z), float(ik.cozmo_head_look_at((x, 0.0, z)).q["head"]),
+                                abs_tol=1e-9)
+
+
+def test_ex06_turn_and_drive_agrees_with_kinelib():
+    import kinelib.ik as ik
+    for x, y, shoulder in EX06.cases(0)["turn_and_drive"]:
+        z = 21.0 + 66.0 * math.sin(shoulder)           # the lift height that this shoulder angle gives
+        r = ik.cozmo_approach((x, y, z))
+        turn, distance = ex06.expected_turn_and_drive(x, y, shoulder)
+        assert math.isclose(r.q["shoulder"], shoulder, abs_tol=1e-9)
+        assert abs(ex06._wrap(turn - r.heading)) < 1e-9 and math.isclose(distance, r.distance, abs_tol=1e-6)
+
+
+def test_ex06_lift_angle_for_z_reaches_the_height_by_fk():
+    import kinelib
+    robot = kinelib.robots.cozmo()
+    for (z,) in EX06.cases(0)["lift_angle_for_z"]:
+        q = ex06.expected_lift_angle_for_z(z)
+        reached = robot.position("lift_attach", {"shoulder": q})[2]
+        lo, hi = (robot.position("lift_attach", {"shoulder": v})[2] for v in ex06.SHOULDER_LIMITS)
+        assert math.isclose(reached, min(max(z, lo), hi), abs_tol=1e-9)
+
+
+def test_ex06_calliope_look_at_kinelib_answers_pass_the_judge():
+    import kinelib.ik as ik
+    from autograder.specs.base import Value
+    for args in EX06.cases(0)["calliope_look_at"]:
+        for branch in ik.calliope_look_at(args):
+            got = Value(array=np.array(branch, dtype=float))
+            assert ex06.judge_calliope_look_at(args, None, got).ok
+        assert ex06.judge_calliope_look_at(args, None, Value(array=np.array(ex06.expected_calliope_look_at(*args)))).ok
+
+
+def test_ex06_arm_solutions_are_kinelib_branches():
+    import kinelib.ik as ik
+    for args in EX06.cases(0)["calliope_arm_ik"]:
+        mine = ex06.expected_arm(*args)
+        theirs = [tuple(float(v) for v in b[:4]) for b in ik.calliope_arm(args[:3], args[3])]
+        for sol in mine:
+            assert any(np.all(np.abs(ex06.wrap_angle(np.subtract(sol, t))) < 1e-6) for t in theirs), (args, sol)
+            assert np.allclose(ex06.gripper_position(sol), args[:3], atol=1e-6)
+
+
+# ----------------------------------------------------------------------------- ex04 and the reference poses
+
+
+def test_ex04_references_match_robots_md():
+    cam = ex04.expected_camera_in_base(0.0)
+    assert np.allclose(cam[:3, 3], [5, 0, 27.5]) and np.allclose(cam[:3, 2], [1, 0, 0])
+    lift = ex04.expected_lift_attach_in_cor(0.0)
+    assert np.allclose(lift[:3, 3], [27 + 19, 0, 21])
+    box = ex04.expected_bounding_box({"lift_attach": [[0, 0, 0]]}, 0.0, 0.0)
+    assert np.allclose(box, [[27, 0, 21], [27, 0, 21]])
+
+
+@pytest.mark.parametrize("exercise", ["ex02", "ex04", "ex06", "ex07"])
+def test_hidden_cases_are_seeded(exercise):
+    spec = specs.load(exercise)
+    a, b, c = (json.dumps(wire.encode(spec.cases(s))) for s in (0, 0, 1))
+    assert a == b and a != c
