@@ -4,6 +4,7 @@
     python3 course.py lab          # install (first time), open the course in JupyterLab
     python3 course.py test         # install (first time), run every test (pytest + nbval)
     python3 course.py grade [...]  # install (first time), grade submissions (default: submissions/)
+    python3 course.py exercises    # regenerate exercises/ from solutions/ (after editing a solution)
     python3 course.py setup        # install only
 
 Everything goes into ``.venv`` beside this file; the install is redone only
@@ -82,12 +83,14 @@ def main(argv):
     if command in ("help", "-h", "--help"):
         print(__doc__)
         return 0
-    if command not in ("setup", "lab", "test", "grade"):
+    if command not in ("setup", "lab", "test", "grade", "exercises"):
         print(f"unknown command {command!r}\n{__doc__}", file=sys.stderr)
         return 2
     setup()
     if command == "lab":
         return run([PY, "-m", "jupyter", "lab", "lectures/01_homogeneous_coordinates.ipynb", *argv[1:]])
+    if command == "exercises":
+        return run([PY, "tools/make_exercises.py", *argv[1:]])
     if command == "grade":
         return run([PY, "-m", "autograder", *(argv[1:] or sorted(str(p) for p in
                                                                  (ROOT / "submissions").glob("*.*")))])
