@@ -164,8 +164,14 @@ def _request(spec, sub, functions, cases, scratch_inside):
         if g.points_at is not None:
             req["points"] = [g.points_at(a) for a in cases[name]]
         fns.append(req)
+    # what the child imports before it locks itself down (sympy and pyplot start subprocess
+    # machinery that the locked-down child refuses): sympy for symbolic answers, pyplot for
+    # submissions that draw
+    preload = ["sympy"] if any(spec.function(n).points_at is not None for n in functions) else []
+    if any("matplotlib" in cell or "plt." in cell for cell in sub.cells):
+        preload.append("matplotlib.pyplot")
     return {"exercise": spec.exercise, "cells": sub.cells, "functions": fns, "off_limits": off,
-            "scratch": scratch_inside}
+            "scratch": scratch_inside, "preload": preload}
 
 
 def _read_output_head(scratch: str, limit: int = 2000) -> str:
@@ -290,7 +296,7 @@ def _exit_reason(status) -> str:
         return "the grader could not start it"
     try:
         code = os.waitstatus_to_exitcode(status)
-    except ValueError:
+    except (ValueError, OverflowError):   # a forged "exited" line with a status beyond a C int
         return "its process ended unexpectedly"
     if code < 0:
         return f"its process was killed by signal {-code} (a crash, or the memory limit)"
@@ -323,7 +329,10 @@ def _match_mistake(g, failing):
         ok = True
         for c in with_values:
             if m.detect is not None:
-                hit = m.detect(c.args, c.expected, c.value)
+                try:   # the value came from the child: never let it crash the grader
+                    hit = m.detect(c.args, c.expected, c.value)
+                except Exception:  # noqa: BLE001
+                    hit = False
             else:
                 try:
                     wrong = m.wrong(*c.args)
@@ -459,9 +468,19 @@ def grade(path: str, exercise: str | None = None, seed: int = 0, limits: sandbox
         for name in results:
             _fail_missing(results[name], f"not graded: {sub.error}")
     else:
-        report.stdout = _run_child(spec, sub, cases, limits, results, report.notes, mode)
+        try:
+            report.stdout = _run_child(spec, sub, cases, limits, results, report.notes, mode)
+        except Exception as exc:  # noqa: BLE001 - a last line of defence: one submission never stops a batch
+            why = f"the grader could not read the submission's answers ({type(exc).__name__})"
+            report.notes.append(why)
+            for name in results:
+                _fail_missing(results[name], why)
     for g in spec.functions:
-        report.tests.append(score_function(g, results[g.name], len(g.public)))
+        try:
+            report.tests.append(score_function(g, results[g.name], len(g.public)))
+        except Exception as exc:  # noqa: BLE001 - the values came from the child: never crash on them
+            report.tests.append(TestResult(g.name, 0.0, float(g.points), 0, len(results[g.name]),
+                                           f"the grader could not score this function ({type(exc).__name__})"))
     report.score = round(sum(t.score for t in report.tests), 2)
     report.execution_time = time.monotonic() - t0
     return report
@@ -488,6 +507,8 @@ def grade_functions_in_process(spec, functions: dict, public_only: bool = True, 
             try:
                 with _InProcessTripwires({g.reference, *g.off_limits}) as used:
                     value = fn(*_child.decode(wire.encode(list(a)), np))
+                    if g.points_at is not None:  # symbolic answers are judged at numeric points
+                        value = _child.evaluate_symbolic(value, g.points_at(a), np)
                 c.used = sorted(used)
                 c.value = wire.read_value(json.loads(json.dumps(_child.encode_value(value, np))))
             except NotImplementedError:

@@ -61,6 +61,8 @@ class Limits:
         RLIMIT_FSIZE: the largest file (and captured output) the child can write.
     open_files : int
         RLIMIT_NOFILE.
+    scratch_bytes : int
+        Size of the scratch directory under bubblewrap (a tmpfs of its own).
     """
 
     load_seconds: float = 10.0
@@ -70,6 +72,7 @@ class Limits:
     processes: int = 16
     file_bytes: int = 4 * 2**20
     open_files: int = 64
+    scratch_bytes: int = 64 * 2**20
 
     def rlimits(self) -> dict:
         return {"CPU": self.cpu_seconds, "AS": self.memory_bytes, "NPROC": self.processes,
@@ -130,7 +133,7 @@ def _python_roots() -> list:
     return out
 
 
-def _bwrap_args(scratch: str) -> list:
+def _bwrap_args(scratch: str, scratch_bytes: int | None = None) -> list:
     args = ["--die-with-parent", "--new-session", "--unshare-ipc", "--unshare-pid", "--unshare-net",
             "--unshare-uts", "--unshare-cgroup-try", "--ro-bind", "/usr", "/usr"]
     for top in ("/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"):
@@ -151,8 +154,30 @@ def _bwrap_args(scratch: str) -> list:
                 made.add(d)
         args += ["--ro-bind", root, root]
         made.add(root)
-    args += ["--bind", scratch, SANDBOX_DIR, "--chdir", SANDBOX_DIR]
+    if scratch_bytes and _sized_tmpfs():
+        # RLIMIT_FSIZE bounds one file, not how many: on a bind of the host's scratch
+        # directory, a loop of 4 MiB files filled the grader's disk.  A tmpfs of a fixed
+        # size holds what the child writes; the request is bound into it read-only.
+        args += ["--perms", "1777", "--size", str(int(scratch_bytes)), "--tmpfs", SANDBOX_DIR,
+                 "--ro-bind", os.path.join(scratch, "request.json"), SANDBOX_DIR + "/request.json"]
+    else:
+        args += ["--bind", scratch, SANDBOX_DIR]
+    args += ["--chdir", SANDBOX_DIR]
     return args
+
+
+@functools.lru_cache(maxsize=None)
+def _sized_tmpfs() -> bool:
+    """Does this bwrap take ``--size`` for a tmpfs (0.9 and some 0.8 builds)? (probed once)"""
+    exe = shutil.which("bwrap")
+    if not exe:
+        return False
+    try:
+        return subprocess.run([exe, "--ro-bind", "/", "/", "--perms", "1777", "--size", str(2**20),
+                               "--tmpfs", "/tmp", "/bin/true"], stdin=subprocess.DEVNULL,
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=10).returncode == 0
+    except (OSError, subprocess.SubprocessError):
+        return False
 
 
 @functools.lru_cache(maxsize=None)
@@ -163,7 +188,8 @@ def bwrap_available() -> bool:
         return False
     probe = tempfile.mkdtemp(prefix="kinegrade-probe-")
     try:
-        cmd = [exe, *_bwrap_args(probe), *_drop_privileges(os.getuid()), "/bin/true"]
+        open(os.path.join(probe, "request.json"), "w").close()
+        cmd = [exe, *_bwrap_args(probe, Limits.scratch_bytes), *_drop_privileges(os.getuid()), "/bin/true"]
         return subprocess.run(cmd, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
                               stderr=subprocess.DEVNULL, timeout=10).returncode == 0
     except (OSError, subprocess.SubprocessError):
@@ -287,7 +313,8 @@ def start(scratch: str, request_file: str, limits: Limits, uid: int | None, mode
     kwargs = dict(stdin=subprocess.DEVNULL, stdout=output, stderr=output, env=env,
                   pass_fds=(write_fd,), close_fds=True)
     if mode_ == "bwrap":
-        cmd = [shutil.which("bwrap"), *_bwrap_args(scratch), *_drop_privileges(uid or 0), *python]
+        cmd = [shutil.which("bwrap"), *_bwrap_args(scratch, limits.scratch_bytes), *_drop_privileges(uid or 0),
+               *python]
         if uid is not None and not _drop_privileges(uid):
             cmd[1:1] = ["--cap-drop", "ALL"]
         proc = subprocess.Popen(cmd, start_new_session=True, **kwargs)

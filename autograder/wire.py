@@ -82,7 +82,11 @@ def read_value(obj) -> Value:
         return Value(unreadable=True, message="malformed array")
     if not all(type(x) in (int, float) for x in data):
         return Value(unreadable=True, message="malformed array")
-    return Value(array=np.array(data, dtype=float).reshape(shape))
+    try:
+        array = np.array(data, dtype=float).reshape(shape)
+    except (OverflowError, ValueError):   # a forged line: an int of hundreds of digits
+        return Value(unreadable=True, message="malformed array")
+    return Value(array=array)
 
 
 def parse_line(line: bytes):
