@@ -5,11 +5,12 @@ kinematics from random joint values inside the limits.  Prints success
 rates, time per target and ratios against baselines measured in the same
 run:
 
-- kinelib batched: the analytic arm solver (``calliope_arm``, φ searched) as
-  the initial guess, then the batched LM (``solve``) for every target;
-- kinelib batched, generic: ``solve`` on the whole batch from q = 0 with
-  random restarts, no analytic help;
-- kinelib per-target loop: ``solve`` called once per target;
+- kinelib batched, generic (the headline): ``solve(tree, "GripperFrame",
+  targets)`` with no q0 and no analytic help: the default start (the
+  nearest of a table of random configurations) and restarts, as for any tree;
+- kinelib batched, analytic seed: the analytic arm solver (``calliope_arm``,
+  φ searched) as the initial guess, then the batched LM (``solve``);
+- kinelib per-target loop: ``solve`` called once per target (default start);
 - Robotics Toolbox (optional, ``pip install roboticstoolbox-python``):
   ``ik_LM`` (C++) and ``ikine_LM`` (Python) with joint limits, on an ERobot
   built from the same DH numbers (its FK is checked against kinelib's first);
@@ -133,18 +134,19 @@ def main(argv=None):
     N = len(targets)
     print(f"Calliope GripperFrame position IK: {N} random reachable targets (seed {args.seed})")
 
-    def batched():
+    def analytic_seed():
         seed = ik.calliope_arm(targets)
         return ik.solve(tree, "GripperFrame", targets, q0={n: seed.q[n] for n in ARM}, tol=TOL)
 
+    generic_name, analytic_name = "kinelib batched, generic (default start)", "kinelib batched, analytic seed + LM"
     rows = {}
-    t, r = best_of(batched, args.repeat)
+    t, r = best_of(lambda: ik.solve(tree, "GripperFrame", targets, tol=TOL), args.repeat)
     ok, lim = check(tree, r.q, targets)
-    rows["kinelib batched (analytic seed + LM)"] = (t / N, ok.mean(), lim)
+    rows[generic_name] = (t / N, ok.mean(), lim)
 
-    t, r = best_of(lambda: ik.solve(tree, "GripperFrame", targets, tol=TOL), 1)
+    t, r = best_of(analytic_seed, args.repeat)
     ok, lim = check(tree, r.q, targets)
-    rows["kinelib batched, generic (q0 = 0, restarts)"] = (t / N, ok.mean(), lim)
+    rows[analytic_name] = (t / N, ok.mean(), lim)
 
     m = min(args.loop, N)
     t, rs = best_of(lambda: [ik.solve(tree, "GripperFrame", p, tol=TOL) for p in targets[:m]], 1)
@@ -157,12 +159,15 @@ def main(argv=None):
         rows["RTB ik_LM (C++), joint limits"] = rtb["ik_LM"]
         rows[f"RTB ikine_LM (Python), joint limits ({min(args.python_rtb, N)} targets)"] = rtb["ikine_LM"]
 
-    base = rows["kinelib batched (analytic seed + LM)"][0]
-    print(f"\n{'solver':58s} {'success':>8s} {'limits':>7s} {'ms/target':>10s} {'x batched':>10s}")
+    base = rows[generic_name][0]
+    print(f"\n{'solver':58s} {'success':>8s} {'limits':>7s} {'ms/target':>10s} {'x generic':>10s}")
     for name, (sec, rate, lim) in rows.items():
         print(f"{name:58s} {100 * rate:7.2f}% {'ok' if lim else 'BROKEN':>7s} {1e3 * sec:10.4f} {sec / base:10.1f}")
     if rtb:
-        print(f"\nbatched throughput / RTB ik_LM: {rtb['ik_LM'][0] / base:.1f}x  (goal >= 5x)")
+        cpp = rtb["ik_LM"][0]
+        print(f"\ngeneric batched solve throughput / RTB ik_LM: {cpp / base:.1f}x "
+              f"(goal >= 5x), success {100 * rows[generic_name][1]:.2f}% within limits")
+        print(f"  (with the analytic seed: {cpp / rows[analytic_name][0]:.1f}x)")
 
     x = rng.uniform(-2, 2, 10**6)
     y = rng.uniform(-2, 2, 10**6)

@@ -17,7 +17,10 @@ together in vectorised numpy.  Three step rules:
     which is then rejected).
 
 Joint limits always hold: every step is clipped onto them (a projected
-method), and random restarts (seeded) retry the targets that did not converge.
+method), and restarts (seeded) retry the targets that did not converge.
+Without a ``q0`` each target starts from the nearest of a table of random
+configurations inside the limits (one batched FK), and restarts from the
+next-nearest ones; with a ``q0`` it starts there and restarts at random.
 When a target cannot be reached the answer is the closest configuration
 found, with ``success=False``.
 
@@ -94,6 +97,19 @@ class Chain:
         self.lower = np.array([lim[n][0] for n in joints])
         self.upper = np.array([lim[n][1] for n in joints])
         self.kinds = [tree[n].kind for n in joints]
+        # for fk(): each step's column (None: a held joint) and gain; for the Jacobian, every step
+        # the solve moves, whether it turns, and a matrix summing its column into its leader's
+        self._plan, moving = [], []
+        for joint in self.steps:
+            leader = joint.name if joint.follows is None else joint.follows
+            col = self.column.get(leader) if joint.movable else None
+            self._plan.append((joint, leader, col))
+            if col is not None:
+                moving.append((joint, col))
+        self._turns = np.array([j.kind == "revolute" for j, _ in moving])
+        self._gains = np.zeros((len(moving), len(joints)))
+        for s, (j, col) in enumerate(moving):
+            self._gains[s, col] += j.gain if j.follows else 1.0
 
     def fk(self, q, held=None, with_jacobian=True):
         """Pose of the frame in the root frame, and its geometric Jacobian.
@@ -112,63 +128,77 @@ class Chain:
             Rows 0-2: the frame origin's velocity, rows 3-5: its angular
             velocity, per unit joint speed (both in the root frame).
         """
+        C, J = self.columns(q, held, 6 if with_jacobian else 0)
+        T = np.zeros((len(q), 4, 4))
+        T[:, :3, :] = C.transpose(2, 1, 0)
+        T[:, 3, 3] = 1.0
+        return T, J
+
+    def columns(self, q, held=None, rows=6):
+        """:meth:`fk` in column layout, the fast form the solver uses.
+
+        Returns ``C`` (4, 3, N) with ``C[k, :, i]`` = column k (rows 0-2) of
+        configuration i's pose (as in :func:`kinelib.tree._down_batch`: a
+        constant ``T · P`` is then one small matrix product, and a joint's turn
+        mixes two contiguous blocks), and the first ``rows`` rows of the
+        Jacobian, (N, rows, n), or None when ``rows`` is 0.
+        """
         held = held or {}
-        N, n = q.shape
-        T = np.broadcast_to(np.eye(4), (N, 4, 4)).copy()
-        axes = []  # (column, gain, kind, z axis, origin) of every joint the solve moves
-        for joint in self.steps:
-            T = (T.reshape(-1, 4) @ joint.placement).reshape(N, 4, 4)
+        N = len(q)
+        C = np.zeros((4, 3, N))
+        C[0, 0] = C[1, 1] = C[2, 2] = 1.0
+        axes = []  # z axis and origin (2, 3, N) of every joint the solve moves
+        for joint, leader, col in self._plan:
+            C = (joint.placement.T @ C.reshape(4, -1)).reshape(4, 3, N)  # a new array: earlier views stay valid
             if not joint.movable:
                 continue
-            leader = joint.name if joint.follows is None else joint.follows
-            col = self.column.get(leader)
             if col is not None:
                 value = joint.gain * q[:, col] if joint.follows else q[:, col]
-                if with_jacobian:
-                    axes.append((col, joint.gain if joint.follows else 1.0, joint.kind,
-                                 T[:, :3, 2].copy(), T[:, :3, 3].copy()))
             else:
                 value = held.get(leader, 0.0)
                 value = joint.gain * np.asarray(value) if joint.follows else value
-            _move(T, joint, value, N)
-        if not with_jacobian:
-            return T, None
-        J = np.zeros((N, 6, n))
-        p = T[:, :3, 3]
-        for col, gain, kind, z, o in axes:
-            if kind == "revolute":
-                r = p - o
-                J[:, 0, col] += gain * (z[:, 1] * r[:, 2] - z[:, 2] * r[:, 1])
-                J[:, 1, col] += gain * (z[:, 2] * r[:, 0] - z[:, 0] * r[:, 2])
-                J[:, 2, col] += gain * (z[:, 0] * r[:, 1] - z[:, 1] * r[:, 0])
-                J[:, 3:, col] += gain * z
-            else:
-                J[:, :3, col] += gain * z
-        return T, J
+            C = _move(C, joint, value, N)
+            if col is not None and rows:
+                axes.append(C[2:])  # its own motion leaves the joint's z axis (and a turn's origin) in place
+        return C, (self._jacobian(C[3], np.stack(axes), rows) if rows else None)
+
+    def _jacobian(self, p, axes, rows):
+        """Columns ``[z × (p − o); z]`` (revolute) or ``[z; 0]`` (prismatic), every joint at once.
+
+        ``axes`` is (S, 2, 3, N): z and o of the S moving steps.  A follower's
+        column is added to its leader's times its gain (one small matrix product).
+        """
+        z, r = axes[:, 0], p - axes[:, 1]
+        i, j = [1, 2, 0], [2, 0, 1]
+        linear = z[:, i] * r[:, j] - z[:, j] * r[:, i]  # z × r, component k = z[k+1] r[k+2] − z[k+2] r[k+1]
+        if not self._turns.all():
+            linear = np.where(self._turns[:, None, None], linear, z)
+        J = linear if rows == 3 else np.concatenate([linear, z * self._turns[:, None, None]], axis=1)
+        S, _, N = J.shape
+        J = (self._gains.T @ J.reshape(S, -1)).reshape(-1, rows, N)  # (n, rows, N)
+        return np.ascontiguousarray(J.transpose(2, 1, 0))
 
 
-def _move(T, joint, value, N):
-    """``T ← T · motion(value)`` for one joint (revolute and prismatic in place)."""
+def _move(C, joint, value, N):
+    """``T ← T · motion(value)`` for one joint, in column layout (revolute and prismatic in place)."""
     value = np.asarray(value, dtype=float)
     if joint.kind == "revolute":
         angle = value + joint.q_offset
         c, s = np.cos(angle), np.sin(angle)
-        if c.ndim:
-            c, s = c[:, None], s[:, None]
-        x, y = T[:, :, 0].copy(), T[:, :, 1].copy()
-        T[:, :, 0] = c * x + s * y
-        T[:, :, 1] = c * y - s * x
+        x = C[0] * c
+        x += C[1] * s
+        C[1] *= c
+        C[1] -= C[0] * s  # the old x axis, before it is overwritten
+        C[0] = x
     elif joint.kind == "prismatic":
-        dz = value + joint.q_offset
-        T[:, :, 3] += (dz[:, None] if dz.ndim else dz) * T[:, :, 2]
+        C[3] += (value + joint.q_offset) * C[2]
     else:  # planar / world joints held at a fixed value
-        from ..transforms import invert_transform, rot_z, translate
+        from ..tree import _motion
 
         v = np.broadcast_to(value, (N, 3))
-        M = translate(v[:, 0], v[:, 1], np.zeros(N)) @ rot_z(v[:, 2])
-        if joint.kind == "world":
-            M = invert_transform(M, check=False)
-        T[...] = T @ M
+        M = _motion(joint, (v[:, 0], v[:, 1], v[:, 2]))
+        C = np.einsum("mjk,jrm->krm", M, C)
+    return C
 
 
 def chain_joints(tree, frame):
@@ -293,93 +323,270 @@ class _Problem:
 
     def evaluate(self, q, with_jacobian=True):
         """Error vector e (N, m), Jacobian (N, m, n), position and orientation residuals."""
-        T, J = self.chain.fk(q, self.held, with_jacobian)
-        if self.kind == "position":
-            e = self.targets - T[:, :3, 3]
-            return e, (None if J is None else J[:, :3]), np.linalg.norm(e, axis=1), None
-        dp = self.targets[:, :3, 3] - T[:, :3, 3]
-        dr = rotation_error(self.targets[:, :3, :3], T[:, :3, :3])
+        position = self.kind == "position"
+        C, J = self.chain.columns(q, self.held, (3 if position else 6) if with_jacobian else 0)
+        if position:
+            e = self.targets - C[3].T
+            return e, J, np.sqrt(np.einsum("ij,ij->i", e, e)), None
+        dp = self.targets[:, :3, 3] - C[3].T
+        dr = rotation_error(self.targets[:, :3, :3], C[:3].transpose(2, 1, 0))
         e = np.concatenate([dp, self.weight * dr], axis=1)
         if J is not None:
-            J = J.copy()
             J[:, 3:] *= self.weight
         return e, J, np.linalg.norm(dp, axis=1), np.linalg.norm(dr, axis=1)
 
+    def features(self, C=None):
+        """Points in task space whose squared distances approximate the cost: the position, and
+        for poses the rotation matrix times weight/√2 (|R₁ − R₂|² ≈ 2·angle² for small angles).
+        Of the targets when ``C`` is None, else of the poses ``C`` (column layout)."""
+        if C is None:
+            p, R = (self.targets, None) if self.kind == "position" else (self.targets[:, :3, 3], self.targets[:, :3, :3])
+        else:
+            p, R = C[3].T, (None if self.kind == "position" else C[:3].transpose(2, 1, 0))
+        if R is None:
+            return p
+        return np.concatenate([p, self.weight / math.sqrt(2) * R.reshape(len(R), 9)], axis=1)
 
-def _run(problem, q, method, max_iter, tol, rot_tol, damping, step_tol):
-    """Iterate one step rule on a batch; returns q, residuals and iterations per target."""
+
+SAMPLES = 256  # configurations in the table of default starts (more: better starts, dearer lookup)
+
+
+def _default_start(chain, q0, held):
+    """True when q0 gives none of the solved joints, so a :class:`_SampleTable` picks the starts.
+
+    (The sample table needs one FK for every target, so the other joints must
+    be held at single values, not one per target.)
+    """
+    return not any(name in (q0 or {}) for name in chain.joints) and all(np.ndim(v) == 0 for v in held.values())
+
+
+class _SampleTable:
+    """The default starts: ``SAMPLES`` random configurations inside the limits, ranked per target.
+
+    From q = 0 most targets are far away, across joint limits, and about half
+    of them end in a local minimum and need restarts.  One batched FK of the
+    table is a coarse map of the work space; the sample whose frame lands
+    nearest a target (one matrix product and an argmin) is usually in a basin
+    that reaches it, so LM needs a few steps, and the next-nearest samples are
+    much better restarts than uniformly random ones (for Calliope's arm about
+    70 % of them succeed where the nearest failed, against 35 %).
+    """
+
+    def __init__(self, problem, rng):
+        self.rng, self.q = rng, _random_q(problem.chain, rng, SAMPLES)
+        C, _ = problem.chain.columns(self.q, problem.held, rows=0)
+        self.points = problem.features(C)
+        self.norm2 = np.einsum("ij,ij->i", self.points, self.points)
+
+    def starts(self, problem, rank, k):
+        """For every target of ``problem``, the samples ranked ``rank .. rank + k − 1`` by nearness
+        (random configurations past the end of the table); rows target by target."""
+        d2 = self.norm2 - 2 * problem.features() @ self.points.T  # |target − sample|² minus |target|²
+        if rank == 0 and k == 1:
+            return self.q[np.argmin(d2, axis=1)]
+        ranked = self.q[np.argsort(d2, axis=1)[:, rank:rank + k]]  # (targets, k or fewer, n)
+        short = k - ranked.shape[1]
+        if short:
+            extra = _random_q(problem.chain, self.rng, len(ranked) * short).reshape(len(ranked), short, -1)
+            ranked = np.concatenate([ranked, extra], axis=1)
+        return ranked.reshape(-1, ranked.shape[2])
+
+
+class _RandomStarts:
+    """Restarts after a given q0: random configurations inside the limits."""
+
+    def __init__(self, chain, rng):
+        self.chain, self.rng = chain, rng
+
+    def starts(self, problem, rank, k):
+        return _random_q(self.chain, self.rng, len(problem.targets) * k)
+
+
+ROUND = 64  # rows per restart round: few failing targets get several starts each
+PATIENCE = 3  # LM steps in a row with under 1 % progress before an attempt gives up (when restarts follow)
+
+
+def _run(problem, q, method, max_iter, tol, rot_tol, damping, step_tol, patience=None):
+    """Iterate one step rule on a batch; returns q, residuals, iterations and stalled flags per row.
+
+    The rows still iterating are kept packed together, so the last few slow
+    targets cost one small step each, not a pass over the whole batch.  With
+    ``patience`` (LM only, when a restart follows) an attempt gives up after
+    that many steps in a row that each lower its error by less than 1 %: it is
+    settling into a local minimum that is not a solution (quadratic
+    convergence to a solution is much faster), and a fresh start is cheaper
+    than the tail; :func:`solve` polishes the best attempt at the end.
+    """
     chain = problem.chain
     lo, hi = chain.lower, chain.upper
     N, n = q.shape
     q = np.clip(q, lo, hi)
+    out_q, out_pos, out_rot = q.copy(), np.zeros(N), (None if problem.kind == "position" else np.zeros(N))
+    iters, stalled = np.zeros(N, dtype=int), np.zeros(N, dtype=bool)
+    rows = np.arange(N)  # which targets the packed (live) rows are
     e, J, pos, rot = problem.evaluate(q)
     cost = np.einsum("ij,ij->i", e, e)
-    iters = np.zeros(N, dtype=int)
-    stalled = np.zeros(N, dtype=bool)
-    jtj = np.einsum("nmi,nmi->ni", J, J).sum(axis=1) / n  # mean diagonal of JᵀJ: the problem's scale
-    lam = (1e-3 if method == "lm" else 1e-2) * (damping if damping is not None else 1.0) * np.maximum(jtj, 1e-12)
-    eye = np.eye(n)
-
-    def done_mask(pos, rot):
-        ok = pos <= tol
-        return ok if rot is None else ok & (rot <= rot_tol)
-
-    active = np.flatnonzero(~done_mask(pos, rot))
-    for _ in range(max_iter):
-        if active.size == 0:
+    jtj = np.maximum(np.einsum("nmi,nmi->n", J, J) / n, 1e-12)  # mean diagonal of JᵀJ: the problem's scale
+    lam = (1e-3 if method == "lm" else 1e-2) * (damping if damping is not None else 1.0) * jtj
+    slow = np.zeros(N, dtype=int)
+    stuck = np.zeros(N, dtype=bool)
+    sub = problem
+    for _ in range(max_iter + 1):
+        done = pos <= tol if rot is None else (pos <= tol) & (rot <= rot_tol)
+        finished = done | stuck
+        if finished.any():  # write the finished rows out and pack the rest
+            out_q[rows[finished]], out_pos[rows[finished]] = q[finished], pos[finished]
+            if rot is not None:
+                out_rot[rows[finished]] = rot[finished]
+            stalled[rows[finished]] = stuck[finished]
+            keep = ~finished
+            rows, q, e, J, pos, cost, lam, jtj, slow = (x[keep] for x in (rows, q, e, J, pos, cost, lam, jtj, slow))
+            rot = None if rot is None else rot[keep]
+            sub = problem.subset(rows)
+        if rows.size == 0 or _ == max_iter:
             break
-        Ja, ea = J[active], e[active]
-        g = np.einsum("nmi,nm->ni", Ja, ea)  # Jᵀe: minus the gradient of ½|e|²
-        if method == "gd":
-            Jg = np.einsum("nmi,ni->nm", Ja, g)
-            alpha = np.einsum("ni,ni->n", g, g) / np.maximum(np.einsum("nm,nm->n", Jg, Jg), 1e-300)
-            dq = alpha[:, None] * g
-        else:
-            dq = _damped_step(Ja, g, lam[active], eye)
-        # a joint pressed against a limit takes no part in the step (an active set): clipping
-        # its step instead would leave the others crawling along the limit
-        qa = q[active]
-        blocked = ((qa <= lo) & (dq < 0)) | ((qa >= hi) & (dq > 0))
-        rows = np.flatnonzero(blocked.any(axis=1))
-        if rows.size:
-            Jb = Ja[rows] * ~blocked[rows][:, None, :]
-            gb = np.einsum("nmi,nm->ni", Jb, ea[rows])
-            if method == "gd":
-                dq[rows] = gb * np.where(blocked[rows], 0.0, 1.0) * alpha[rows, None]
-            else:
-                dq[rows] = _damped_step(Jb, gb, lam[active][rows], eye)
-        q_new = np.clip(qa + dq, lo, hi)
-        sub = problem.subset(active)
+        dq = _step(method, J, e, lam, q, lo, hi)
+        q_new = np.clip(q + dq, lo, hi)
         e_new, J_new, pos_new, rot_new = sub.evaluate(q_new)
         cost_new = np.einsum("ij,ij->i", e_new, e_new)
-        iters[active] += 1
-        accept = cost_new < cost[active] if method == "lm" else np.ones(active.size, dtype=bool)
-        moved = np.abs(q_new - q[active]).max(axis=1)
-        acc = active[accept]
-        q[acc], e[acc], J[acc], cost[acc] = q_new[accept], e_new[accept], J_new[accept], cost_new[accept]
-        pos[acc] = pos_new[accept]
-        if rot is not None:
-            rot[acc] = rot_new[accept]
+        iters[rows] += 1
+        accept = cost_new < cost if method == "lm" else np.ones(rows.size, dtype=bool)
+        moved = np.abs(q_new - q).max(axis=1)
+        progress = accept & (cost_new < 0.98 * cost)  # |e| down by at least 1 %
+        if accept.all():
+            q, e, J, cost, pos, rot = q_new, e_new, J_new, cost_new, pos_new, rot_new
+        else:
+            q, e, cost, pos = (np.where(accept[:, None], q_new, q), np.where(accept[:, None], e_new, e),
+                               np.where(accept, cost_new, cost), np.where(accept, pos_new, pos))
+            J = np.where(accept[:, None, None], J_new, J)
+            rot = None if rot is None else np.where(accept, rot_new, rot)
         if method == "lm":
-            lam[acc] *= 0.3
-            lam[active[~accept]] *= 5.0
-            lam[active] = np.clip(lam[active], 1e-12 * np.maximum(jtj[active], 1e-12), None)
-            stuck = (lam[active] > 1e8 * np.maximum(jtj[active], 1e-12)) | (accept & (moved < step_tol))
+            lam = np.clip(np.where(accept, 0.3 * lam, 5.0 * lam), 1e-12 * jtj, None)
+            stuck = (lam > 1e8 * jtj) | (accept & (moved < step_tol))
+            if patience:
+                slow = np.where(progress, 0, slow + 1)
+                stuck |= slow >= patience
         else:
             stuck = moved < step_tol
-        stalled[active[stuck]] = True
-        finished = done_mask(pos[active], None if rot is None else rot[active]) | stuck
-        active = active[~finished]
-    return q, pos, rot, iters, stalled
+    if rows.size:  # out of iterations
+        out_q[rows], out_pos[rows] = q, pos
+        if rot is not None:
+            out_rot[rows] = rot
+    return out_q, out_pos, out_rot, iters, stalled
 
 
-def _damped_step(J, g, lam, eye):
-    """``(JᵀJ + λI)⁻¹ Jᵀe`` for a batch (g = Jᵀe)."""
-    A = np.einsum("nmi,nmj->nij", J, J) + lam[:, None, None] * eye
+def _step(method, J, e, lam, q, lo, hi):
+    """One step Δq of the rule, with the joints pressed against a limit left out (an active set).
+
+    Clipping such a joint's step instead would leave the others crawling along the limit.
+    """
+    if method == "gd":
+        g = np.einsum("nmi,nm->ni", J, e)  # Jᵀe: minus the gradient of ½|e|²
+        Jg = np.einsum("nmi,ni->nm", J, g)
+        alpha = np.einsum("ni,ni->n", g, g) / np.maximum(np.einsum("nm,nm->n", Jg, Jg), 1e-300)
+        dq = alpha[:, None] * g
+    else:
+        dq = _damped_step(J, e, lam)
+    blocked = ((q <= lo) & (dq < 0)) | ((q >= hi) & (dq > 0))
+    rows = np.flatnonzero(blocked.any(axis=1))
+    if rows.size:
+        Jb = J[rows] * ~blocked[rows][:, None, :]
+        if method == "gd":
+            dq[rows] = np.einsum("nmi,nm->ni", Jb, e[rows]) * alpha[rows, None]
+        else:
+            dq[rows] = _damped_step(Jb, e[rows], lam[rows])
+    return dq
+
+
+def _damped_step(J, e, lam):
+    """``(JᵀJ + λI)⁻¹ Jᵀe`` for a batch, by the smaller of two equal formulas.
+
+    With fewer task rows m than joints n (a position for a 5-joint arm) it is
+    computed as ``Jᵀ (JJᵀ + λI)⁻¹ e``: the same vector, an m×m system.
+    """
+    m, n = J.shape[1:]
+    if m < n:
+        A = np.einsum("nik,njk->nij", J, J) + lam[:, None, None] * np.eye(m)
+        b = e
+    else:
+        A = np.einsum("nmi,nmj->nij", J, J) + lam[:, None, None] * np.eye(n)
+        b = np.einsum("nmi,nm->ni", J, e)
     try:
-        return np.linalg.solve(A, g[..., None])[..., 0]
+        x = np.linalg.solve(A, b[..., None])[..., 0]
     except np.linalg.LinAlgError:  # damping 0 at a singularity: the pseudo-inverse (Gauss-Newton) step
-        return (np.linalg.pinv(A) @ g[..., None])[..., 0]
+        x = (np.linalg.pinv(A) @ b[..., None])[..., 0]
+    return np.einsum("nmi,nm->ni", J, x) if m < n else x
+
+
+def _search(problem, q_start, run, restarts, table, patience, tol, rot_tol):
+    """The first attempt from ``q_start``, then rounds of restarts (from ``table``) for the targets that fail.
+
+    A q0 the caller gave runs to the end, exactly as without restarts; only
+    the table's starts and the restarts may give up early (``patience``).
+    Returns the best q, residuals, summed iterations and success per target.
+    """
+    N = len(q_start)
+    q, pos, rot, iters, _ = run(problem, q_start, patience if isinstance(table, _SampleTable) else None)
+    tried = [(np.arange(N), q.copy())]  # every attempt's end (target, q), for _settle
+    success = _ok(pos, rot, tol, rot_tol)
+    left = restarts
+    while left > 0 and not success.all():
+        # several starts each when few targets are left: one batch of about ROUND rows
+        # costs little more than one row
+        todo = np.flatnonzero(~success)
+        k = min(left, max(1, ROUND // todo.size))
+        starts = table.starts(problem.subset(todo), 1 + restarts - left, k)
+        left -= k
+        rows = np.repeat(todo, k)
+        q2, pos2, rot2, it2, _ = run(problem.subset(rows), starts, patience)
+        tried.append((rows, q2))
+        iters += np.bincount(rows, it2, minlength=N).astype(int)
+        _keep_best(rows, q2, pos2, rot2, _ok(pos2, rot2, tol, rot_tol), q, pos, rot, problem.weight)
+        success = _ok(pos, rot, tol, rot_tol)
+    if patience and not success.all():
+        rows, ends = (np.concatenate(x) for x in zip(*tried))
+        _settle(problem, run, rows, ends, ~success, q, pos, rot, iters, tol, rot_tol)
+        success = _ok(pos, rot, tol, rot_tol)
+    return q, pos, rot, iters, success
+
+
+def _settle(problem, run, rows, ends, failing, q, pos, rot, iters, tol, rot_tol):
+    """Run every attempt of the still-failing targets to its end (no patience); the best wins.
+
+    An attempt that gave up early was not yet at its local minimum, so its
+    residual ranks it only roughly; settling them all finds the closest
+    approximation as reliably as attempts that ran to completion.
+    """
+    keep = failing[rows]
+    rows = rows[keep]
+    q2, pos2, rot2, it2, _ = run(problem.subset(rows), ends[keep])
+    iters += np.bincount(rows, it2, minlength=len(q)).astype(int)
+    _keep_best(rows, q2, pos2, rot2, _ok(pos2, rot2, tol, rot_tol), q, pos, rot, problem.weight)
+
+
+def _keep_best(rows, q2, pos2, rot2, ok2, q, pos, rot, weight):
+    """Where an attempt (row i for target ``rows[i]``) beats the best so far, keep it (in place).
+
+    A successful attempt beats every failed one, and the first successful one
+    (in the order the attempts were drawn) wins, as if they had been tried one
+    after another; among failures the smallest residual wins.
+    """
+    score2 = _score(pos2, rot2, weight)
+    order = np.lexsort((np.arange(len(rows)), np.where(ok2, -np.inf, score2), rows))
+    first = order[np.unique(rows[order], return_index=True)[1]]  # each target's best attempt
+    better = ok2[first] | (score2[first] < _score(pos[rows[first]], None if rot is None else rot[rows[first]], weight))
+    target, first = rows[first][better], first[better]
+    q[target], pos[target] = q2[first], pos2[first]
+    if rot is not None:
+        rot[target] = rot2[first]
+
+
+def _ok(pos, rot, tol, rot_tol):
+    return (pos <= tol) if rot is None else (pos <= tol) & (rot <= rot_tol)
+
+
+def _score(pos, rot, weight):
+    return pos if rot is None else pos + weight * rot
 
 
 def solve(tree, frame, target, q0=None, method="lm", *, joints=None, tol=1e-6, rot_tol=1e-6,
@@ -395,9 +602,12 @@ def solve(tree, frame, target, q0=None, method="lm", *, joints=None, tol=1e-6, r
         A position (3,), a pose (4, 4), or a batch: (N, 3) or (N, 4, 4), in
         the tree's root frame.  A batch is solved together, vectorised.
     q0 : dict, optional
-        Starting joint values (numbers, or (N,) arrays: one start per target);
-        default 0 (clipped onto the limits).  Values of joints not solved for
-        (off the path, or left out of ``joints``) are kept as given.
+        Starting joint values (numbers, or (N,) arrays: one start per target;
+        solved joints it leaves out start at 0; all clipped onto the limits).
+        Values of joints not solved for (off the path, or left out of
+        ``joints``) are kept as given.  When it gives none of the solved
+        joints (the default), each target starts from the nearest (in task
+        space) of ``SAMPLES`` seeded random configurations inside the limits.
     method : {"lm", "dls", "gd"}
         Levenberg-Marquardt (default), damped least squares, gradient descent.
     joints : list of str, optional
@@ -408,8 +618,12 @@ def solve(tree, frame, target, q0=None, method="lm", *, joints=None, tol=1e-6, r
     max_iter : int, optional
         Steps per attempt (default 100; 2000 for "gd").
     restarts : int
-        Extra attempts from random joint values inside the limits (seeded by
-        ``seed``) for the targets that did not converge; the best attempt wins.
+        Extra attempts for the targets that did not converge, seeded by
+        ``seed``: from the next-nearest table configurations (default start)
+        or from random joint values inside the limits (after a ``q0``); the
+        best attempt wins.  While restarts remain, an LM attempt that stops
+        making progress gives up early, and the still-failing targets' attempts
+        are run to the end before the best is chosen.
     damping : float, optional
         Scales the damping term added to JᵀJ (λ² in lecture 7's notation),
         which starts at 1e-3 ("lm") or 1e-2 ("dls") times the mean diagonal of
@@ -451,30 +665,18 @@ def solve(tree, frame, target, q0=None, method="lm", *, joints=None, tol=1e-6, r
     problem = _Problem(chain, kind, targets, held, weight)
     step_tol = 1e-12
 
-    q, pos, rot, iters, _ = _run(problem, q_start.copy(), method, max_iter, tol, rot_tol, damping, step_tol)
     rng = np.random.default_rng(seed)
+    if _default_start(chain, q0, held):
+        table = _SampleTable(problem, rng)
+        q_start = table.starts(problem, 0, 1)
+    else:
+        table = _RandomStarts(chain, rng)
 
-    def ok(pos, rot):
-        return (pos <= tol) if rot is None else (pos <= tol) & (rot <= rot_tol)
+    def run(sub, q, patience=None):
+        return _run(sub, q, method, max_iter, tol, rot_tol, damping, step_tol, patience)
 
-    def score(pos, rot):
-        return pos if rot is None else pos + weight * rot
-
-    success = ok(pos, rot)
-    for _ in range(restarts):
-        todo = np.flatnonzero(~success)
-        if todo.size == 0:
-            break
-        sub = problem.subset(todo)
-        q2, pos2, rot2, it2, _ = _run(sub, _random_q(chain, rng, todo.size), method, max_iter, tol,
-                                      rot_tol, damping, step_tol)
-        iters[todo] += it2
-        better = score(pos2, rot2) < score(pos[todo], None if rot is None else rot[todo])
-        idx = todo[better]
-        q[idx], pos[idx] = q2[better], pos2[better]
-        if rot is not None:
-            rot[idx] = rot2[better]
-        success = ok(pos, rot)
+    patience = PATIENCE if method == "lm" and restarts > 0 else None
+    q, pos, rot, iters, success = _search(problem, q_start, run, restarts, table, patience, tol, rot_tol)
     for i, kind in enumerate(chain.kinds):  # an unlimited revolute joint: report its angle in (−π, π]
         if kind == "revolute" and not (np.isfinite(chain.lower[i]) or np.isfinite(chain.upper[i])):
             q[:, i] = np.pi - np.mod(np.pi - q[:, i], 2 * np.pi)

@@ -160,3 +160,58 @@ def test_undamped_dls_at_a_singular_start_takes_a_pseudo_inverse_step():
     r = ik.solve(arm, "J2", [80, 90, 0], method="dls", damping=0)
     assert r.success and r.residual < 1e-6
     assert np.allclose(arm.position("J2", r.q), [80, 90, 0], atol=1e-6)
+
+
+def test_default_start_is_in_limits_deterministic_and_near_the_target(robot):
+    """Without q0 each target starts from the nearest table sample: inside the limits, the same every call."""
+    from kinelib.ik import numerical
+
+    rng = np.random.default_rng(8)
+    targets = robot.position("GripperFrame", random_q(robot, ARM, 300, rng))
+    chain = numerical.Chain(robot, "GripperFrame")
+    problem = numerical._Problem(chain, "position", targets, {}, 1.0)
+    starts = [numerical._SampleTable(problem, np.random.default_rng(0)).starts(problem, 0, 1) for _ in range(2)]
+    assert np.array_equal(starts[0], starts[1])
+    assert np.all((starts[0] >= chain.lower) & (starts[0] <= chain.upper))
+    table = numerical._SampleTable(problem, np.random.default_rng(0))
+    reached = robot.position("GripperFrame", dict(zip(ARM, starts[0].T)))
+    every = robot.position("GripperFrame", dict(zip(ARM, table.q.T)))  # (SAMPLES, 3)
+    nearest = np.linalg.norm(targets[:, None] - every[None], axis=2).min(axis=1)
+    assert np.allclose(np.linalg.norm(reached - targets, axis=1), nearest)
+    ranked = table.starts(problem, 1, 3).reshape(300, 3, 5)  # the next-nearest, for restarts
+    d = np.linalg.norm(robot.position("GripperFrame", dict(zip(ARM, ranked.reshape(-1, 5).T))).reshape(300, 3, 3)
+                       - targets[:, None], axis=2)
+    assert np.all(np.diff(d, axis=1) >= -1e-9) and np.all(d[:, 0] >= nearest - 1e-9)
+    a, b = ik.solve(robot, "GripperFrame", targets), ik.solve(robot, "GripperFrame", targets)
+    assert all(np.array_equal(a.q[j], b.q[j]) for j in ARM) and np.array_equal(a.iterations, b.iterations)
+
+
+def test_batch_and_loop_of_single_solves_agree(robot):
+    rng = np.random.default_rng(9)
+    targets = robot.position("GripperFrame", random_q(robot, ARM, 40, rng))
+    targets = np.vstack([targets, [[2000.0, 0.0, 0.0], [0.0, 0.0, -900.0]]])  # two out of reach
+    batch = ik.solve(robot, "GripperFrame", targets)
+    singles = [ik.solve(robot, "GripperFrame", t) for t in targets]
+    assert np.array_equal(batch.success, [s.success for s in singles])
+    assert batch.success[:40].all() and not batch.success[40:].any()
+    assert np.allclose(batch.residual[40:], [s.residual for s in singles[40:]], atol=1e-6)
+    for s in singles:
+        assert inside(robot, {j: s.q[j] for j in ARM})
+
+
+def test_q0_is_honoured_and_restarts_stay_random(robot):
+    """A given q0 is the first start (a target reached from it takes the steps it did before)."""
+    target = robot.position("GripperFrame", {"ARM:shoulder": 0.4, "ARM:elbow": -0.7})
+    q0 = {"ARM:shoulder": 0.3, "ARM:elbow": -0.6}
+    with_restarts = ik.solve(robot, "GripperFrame", target, q0=q0)
+    without = ik.solve(robot, "GripperFrame", target, q0=q0, restarts=0)
+    assert with_restarts.success and without.success and with_restarts.iterations == without.iterations
+    assert all(with_restarts.q[j] == without.q[j] for j in ARM)
+
+
+@pytest.mark.parametrize("method", ["lm", "dls", "gd"])
+def test_default_start_with_every_method(robot, method):
+    rng = np.random.default_rng(10)
+    targets = robot.position("GripperFrame", random_q(robot, ARM, 30, rng))
+    r = ik.solve(robot, "GripperFrame", targets, method=method, restarts=5)
+    assert r.success.mean() >= 0.9 and inside(robot, {j: r.q[j] for j in ARM})
