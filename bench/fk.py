@@ -27,9 +27,10 @@ import math
 import os
 import platform
 import sys
-import time
 
 import numpy as np
+
+from _timing import best_of  # noqa: E402  (bench/ is on sys.path when run as a script)
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
@@ -45,16 +46,6 @@ ARM = [
 ]
 GRIPPER_D = 175.0  # GripperFrame: θ 0, d 175, α 0, r 0 below ARM:wristrot
 JOINTS = [row[0] for row in ARM]
-
-
-def best_of(repeat, fn):
-    """The fastest of ``repeat`` runs of ``fn()`` (seconds) and its last result."""
-    best, out = math.inf, None
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        out = fn()
-        best = min(best, time.perf_counter() - t0)
-    return best, out
 
 
 def rtb_model():

@@ -23,12 +23,12 @@ matter.
 from __future__ import annotations
 
 import argparse
-import math
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
+
+from _timing import best_of  # noqa: E402  (bench/ is on sys.path when run as a script)
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
@@ -37,15 +37,6 @@ from kinelib.robots import calliope  # noqa: E402
 
 ARM = ["ARM:base", "ARM:shoulder", "ARM:elbow", "ARM:wrist", "ARM:wristrot"]
 TOL = 1e-6  # mm
-
-
-def best_of(fn, repeat):
-    best, out = math.inf, None
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        out = fn()
-        best = min(best, time.perf_counter() - t0)
-    return best, out
 
 
 def in_limits(tree, q):
@@ -102,7 +93,7 @@ def bench_rtb(tree, qs, targets, repeat, n_python):
         return [robot.ik_LM(P, q0=q0, mask=mask, joint_limits=True, tol=1e-12, ilimit=30, slimit=100)
                 for P in poses]
 
-    t_cpp, sols = best_of(run_cpp, repeat)
+    t_cpp, sols = best_of(repeat, run_cpp)
     q_cpp = np.array([s[0] for s in sols])
     ok, lim = check(tree, {n: q_cpp[:, i] for i, n in enumerate(ARM)}, targets)
     out["ik_LM"] = (t_cpp / len(targets), ok.mean(), lim)
@@ -111,7 +102,7 @@ def bench_rtb(tree, qs, targets, repeat, n_python):
     def run_py():
         return [robot.ikine_LM(P, q0=q0, mask=mask, joint_limits=True, tol=1e-12, seed=0) for P in poses[:m]]
 
-    t_py, sols = best_of(run_py, 1)
+    t_py, sols = best_of(1, run_py)
     q_py = np.array([s.q for s in sols])
     ok, lim = check(tree, {n: q_py[:, i] for i, n in enumerate(ARM)}, targets[:m])
     out["ikine_LM"] = (t_py / m, ok.mean(), lim)
@@ -140,16 +131,16 @@ def main(argv=None):
 
     generic_name, analytic_name = "kinelib batched, generic (default start)", "kinelib batched, analytic seed + LM"
     rows = {}
-    t, r = best_of(lambda: ik.solve(tree, "GripperFrame", targets, tol=TOL), args.repeat)
+    t, r = best_of(args.repeat, lambda: ik.solve(tree, "GripperFrame", targets, tol=TOL))
     ok, lim = check(tree, r.q, targets)
     rows[generic_name] = (t / N, ok.mean(), lim)
 
-    t, r = best_of(analytic_seed, args.repeat)
+    t, r = best_of(args.repeat, analytic_seed)
     ok, lim = check(tree, r.q, targets)
     rows[analytic_name] = (t / N, ok.mean(), lim)
 
     m = min(args.loop, N)
-    t, rs = best_of(lambda: [ik.solve(tree, "GripperFrame", p, tol=TOL) for p in targets[:m]], 1)
+    t, rs = best_of(1, lambda: [ik.solve(tree, "GripperFrame", p, tol=TOL) for p in targets[:m]])
     qloop = {n: np.array([x.q[n] for x in rs]) for n in ARM}
     ok, lim = check(tree, qloop, targets[:m])
     rows[f"kinelib per-target loop ({m} targets)"] = (t / m, ok.mean(), lim)
@@ -171,7 +162,7 @@ def main(argv=None):
 
     x = rng.uniform(-2, 2, 10**6)
     y = rng.uniform(-2, 2, 10**6)
-    t, r = best_of(lambda: ik.two_link(x, y, 1.2, 0.8), args.repeat)
+    t, r = best_of(args.repeat, lambda: ik.two_link(x, y, 1.2, 0.8))
     print(f"\ntwo_link over 10^6 targets: {t:.3f} s ({np.mean(r.success) * 100:.1f}% reachable)")
 
 
