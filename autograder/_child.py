@@ -125,17 +125,27 @@ def _tripwire(name, args, kwargs):
                              f"it is off limits here")
 
 
-def _tripwire_code(name: str, n_free: int):
-    """A code object that calls the tripwire, with ``n_free`` free variables (to fit any closure)."""
+def forwarding_code(call: str, n_free: int, label: str):
+    """A code object whose function returns ``call`` (an expression over ``args``, ``kwargs``).
+
+    It has ``n_free`` free variables, so it can replace the ``__code__`` of any
+    function, closures included: the function object (and every name bound to
+    it) stays the same, only its behaviour changes.
+    """
     free = [f"_free{k}" for k in range(n_free)]
     lines = ["def _outer():"] + [f"    {v} = None" for v in free]
-    lines += ["    def _tripwired(*args, **kwargs):"]
+    lines += ["    def _forward(*args, **kwargs):"]
     if free:
         lines += [f"        ({', '.join(free)},)"]
-    lines += [f"        return __kinegrade_tripwire__({name!r}, args, kwargs)", "    return _tripwired"]
+    lines += [f"        return {call}", "    return _forward"]
     namespace: dict = {}
-    exec(compile("\n".join(lines), "<kinegrade tripwire>", "exec"), namespace)
+    exec(compile("\n".join(lines), label, "exec"), namespace)
     return namespace["_outer"]().__code__
+
+
+def _tripwire_code(name: str, n_free: int):
+    """A code object that calls the tripwire, with ``n_free`` free variables (to fit any closure)."""
+    return forwarding_code(f"__kinegrade_tripwire__({name!r}, args, kwargs)", n_free, "<kinegrade tripwire>")
 
 
 def install_tripwires(dotted_names) -> list:

@@ -566,16 +566,6 @@ class _InProcessTripwires:
 
 def _spy_code(fn, global_name):
     """A code object for ``fn`` that forwards every call to the global ``global_name``."""
-    return _forwarding_code(global_name, len(fn.__code__.co_freevars))
+    from ._child import forwarding_code
 
-
-def _forwarding_code(global_name, n_free):
-    free = [f"_free{k}" for k in range(n_free)]
-    lines = ["def _outer():"] + [f"    {v} = None" for v in free]
-    lines += ["    def _spied(*args, **kwargs):"]
-    if free:
-        lines += [f"        ({', '.join(free)},)"]
-    lines += [f"        return {global_name}(*args, **kwargs)", "    return _spied"]
-    ns: dict = {}
-    exec(compile("\n".join(lines), "<kinegrade spy>", "exec"), ns)
-    return ns["_outer"]().__code__
+    return forwarding_code(f"{global_name}(*args, **kwargs)", len(fn.__code__.co_freevars), "<kinegrade spy>")
