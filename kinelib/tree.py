@@ -414,18 +414,16 @@ def _down_batch(joints, values, n):
     A block of m poses is kept as ``C[k, row, i]`` = entry (row, k) of pose i
     (rows 0..2; row 3 is always 0 0 0 1).  ``T · P`` for a constant P is then
     one small matrix product ``Pᵀ · C``, and a revolute joint only mixes the
-    columns 0 and 1 with element-wise cos and sin.
+    columns 0 and 1 with element-wise cos and sin (:func:`move_columns`).
     """
     out = np.zeros((n, 4, 4))
     out[:, 3, 3] = 1.0
     if not joints:
         out[:, :3, :3] = np.eye(3)
         return out
-    angles = {}
-    for j in joints:
-        if j.kind == "revolute":
-            a = np.broadcast_to(values[j.name] + j.q_offset, (n,))
-            angles[j.name] = (np.cos(a), np.sin(a))
+    shape = {"planar": (n, 3), "world": (n, 3)}
+    full = {j.name: np.broadcast_to(np.asarray(values[j.name], dtype=float), shape.get(j.kind, (n,)))
+            for j in joints if j.movable}
     for start in range(0, n, _CHUNK):
         stop = min(n, start + _CHUNK)
         m = stop - start
@@ -433,22 +431,33 @@ def _down_batch(joints, values, n):
         for k, joint in enumerate(joints):
             if k:
                 C = (joint.placement.T @ C.reshape(4, -1)).reshape(4, 3, m)
-            if joint.kind == "revolute":
-                c, s = (v[start:stop] for v in angles[joint.name])
-                x = C[0] * c
-                x += C[1] * s
-                C[1] *= c
-                C[1] -= C[0] * s
-                C[0] = x
-            elif joint.kind == "prismatic":
-                dz = np.broadcast_to(values[joint.name] + joint.q_offset, (n,))[start:stop]
-                C[3] += dz * C[2]
-            elif joint.movable:
-                v = np.broadcast_to(np.asarray(values[joint.name], dtype=float), (n, 3))[start:stop]
-                M = _motion(joint, (v[:, 0], v[:, 1], v[:, 2]))
-                C = np.einsum("mjk,jrm->krm", M, C)
+            if joint.movable:
+                C = move_columns(C, joint, full[joint.name][start:stop])
         out[start:stop, :3, :] = C.transpose(2, 1, 0)
     return out
+
+
+def move_columns(C, joint, value):
+    """``T ← T · motion(value)`` for a block of poses in column layout ``C`` (4, 3, m).
+
+    Revolute and prismatic joints update ``C`` in place; ``value`` is a number
+    or an (m,) array ((m, 3) or (3,) for planar joints).  Returns ``C``.
+    """
+    if joint.kind == "revolute":
+        angle = np.asarray(value, dtype=float) + joint.q_offset
+        c, s = np.cos(angle), np.sin(angle)
+        x = C[0] * c
+        x += C[1] * s
+        C[1] *= c
+        C[1] -= C[0] * s  # the old x axis, before it is overwritten
+        C[0] = x
+    elif joint.kind == "prismatic":
+        C[3] += (np.asarray(value, dtype=float) + joint.q_offset) * C[2]
+    else:
+        v = np.broadcast_to(np.asarray(value, dtype=float), (C.shape[2], 3))
+        M = _motion(joint, (v[:, 0], v[:, 1], v[:, 2]))
+        C = np.einsum("mjk,jrm->krm", M, C)
+    return C
 
 
 def _move(T, joint, value):

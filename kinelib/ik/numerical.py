@@ -42,6 +42,7 @@ import math
 
 import numpy as np
 
+from ..tree import move_columns
 from .result import IKResult
 
 __all__ = ["jacobian", "solve", "chain_joints", "Chain"]
@@ -157,7 +158,7 @@ class Chain:
             else:
                 value = held.get(leader, 0.0)
                 value = joint.gain * np.asarray(value) if joint.follows else value
-            C = _move(C, joint, value, N)
+            C = move_columns(C, joint, value)
             if col is not None and rows:
                 axes.append(C[2:])  # its own motion leaves the joint's z axis (and a turn's origin) in place
         return C, (self._jacobian(C[3], np.stack(axes), rows) if rows else None)
@@ -177,28 +178,6 @@ class Chain:
         S, _, N = J.shape
         J = (self._gains.T @ J.reshape(S, -1)).reshape(-1, rows, N)  # (n, rows, N)
         return np.ascontiguousarray(J.transpose(2, 1, 0))
-
-
-def _move(C, joint, value, N):
-    """``T ← T · motion(value)`` for one joint, in column layout (revolute and prismatic in place)."""
-    value = np.asarray(value, dtype=float)
-    if joint.kind == "revolute":
-        angle = value + joint.q_offset
-        c, s = np.cos(angle), np.sin(angle)
-        x = C[0] * c
-        x += C[1] * s
-        C[1] *= c
-        C[1] -= C[0] * s  # the old x axis, before it is overwritten
-        C[0] = x
-    elif joint.kind == "prismatic":
-        C[3] += (value + joint.q_offset) * C[2]
-    else:  # planar / world joints held at a fixed value
-        from ..tree import _motion
-
-        v = np.broadcast_to(value, (N, 3))
-        M = _motion(joint, (v[:, 0], v[:, 1], v[:, 2]))
-        C = np.einsum("mjk,jrm->krm", M, C)
-    return C
 
 
 def chain_joints(tree, frame):
