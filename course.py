@@ -42,9 +42,9 @@ def say(msg):
     print(f"[course] {msg}", flush=True)
 
 
-def run(cmd, **kw):
+def run(cmd, cwd=ROOT, **kw):
     say(" ".join(str(c) for c in cmd))
-    return subprocess.call([str(c) for c in cmd], cwd=ROOT, **kw)
+    return subprocess.call([str(c) for c in cmd], cwd=cwd, **kw)
 
 
 def ensure_bwrap():
@@ -88,12 +88,18 @@ def main(argv):
         return 2
     setup()
     if command == "lab":
-        return run([PY, "-m", "jupyter", "lab", "lectures/01_homogeneous_coordinates.ipynb", *argv[1:]])
+        # the whole course in the file browser, opening on lecture 1
+        lab = [PY, "-m", "jupyter", "lab", f"--ServerApp.root_dir={ROOT}",
+               "--LabApp.default_url=/lab/tree/lectures/01_homogeneous_coordinates.ipynb"]
+        if hasattr(os, "geteuid") and os.geteuid() == 0 and "--allow-root" not in argv:
+            lab.append("--allow-root")  # a container or a fresh VM often has only root
+        return run(lab + argv[1:])
     if command == "exercises":
         return run([PY, "tools/make_exercises.py", *argv[1:]])
     if command == "grade":
-        return run([PY, "-m", "autograder", *(argv[1:] or sorted(str(p) for p in
-                                                                 (ROOT / "submissions").glob("*.*")))])
+        # paths (submissions, --csv/--json/--html files) are the caller's, relative to where they stand
+        bundled = sorted(str(p) for p in (ROOT / "submissions").glob("*.*"))
+        return run([PY, "-m", "autograder", *(argv[1:] or bundled)], cwd=os.getcwd())
     if command == "test":
         status = 0
         for args in TEST_RUNS:

@@ -223,6 +223,8 @@ def main(argv=None) -> int:
         _write(args.html, html_report.render(results))
     if not args.quiet:
         print("\n\n".join(reports.text(r) for r in results))
+        if reports.summary(results):
+            print("\n" + reports.summary(results))
     return 0
 
 

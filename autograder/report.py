@@ -21,6 +21,18 @@ def text(report) -> str:
     return "\n".join(lines)
 
 
+def summary(reports) -> str:
+    """One closing paragraph for a batch: how many, the mean and the range of the scores."""
+    graded = [r for r in reports if r.max_score]
+    if len(reports) < 2 or not graded:
+        return ""
+    fractions = [r.score / r.max_score for r in graded]
+    full = sum(r.score == r.max_score for r in graded)
+    return (f"{len(reports)} submissions: mean {100 * sum(fractions) / len(fractions):.0f}% of the points, "
+            f"lowest {100 * min(fractions):.0f}%, highest {100 * max(fractions):.0f}%; "
+            f"{full} with full marks")
+
+
 def as_json(reports) -> str:
     """``--json``: one object per submission, a list when there are several."""
     data = [r.to_dict() for r in reports]

@@ -394,7 +394,10 @@ def score_function(g, case_results, public_count: int, max_shown: int = 3) -> Te
                      f"function, which is off limits here; write it yourself")
     failing = [c for c in case_results if not c.outcome.ok]
     reasons = {c.outcome.detail for c in failing if c.value is None}
-    if failing and not passed and len(reasons) == 1 and all(c.value is None for c in failing):
+    stubbed = [c for c in failing if c.value is not None and c.value.error and c.value.error[0] == "NotImplementedError"]
+    if failing and not passed and len(stubbed) == len(failing):
+        lines.append("not implemented yet (it raises NotImplementedError)")
+    elif failing and not passed and len(reasons) == 1 and all(c.value is None for c in failing):
         # one cause for every case (not defined, a crash while loading): say it once
         c = failing[0]
         lines.append(f"no case got an answer: {reasons.pop()}")

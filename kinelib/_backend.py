@@ -87,6 +87,9 @@ def build(rows, *args):
     if is_symbolic(*args) or is_symbolic(*[e for row in rows for e in row]):
         import sympy
 
+        if any(np.ndim(a) for a in args if not is_symbolic(a)):
+            raise TypeError("cannot mix sympy symbols with numpy arrays in one call: "
+                            "use symbols (one symbolic matrix) or arrays (a stack of matrices)")
         return sympy.Matrix(rows)
     n_rows, n_cols = len(rows), len(rows[0])
     batch = ()

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._backend import build, check_scalar_or_batch, is_symbolic, matmul, trig
+from ._backend import as_float_array, build, check_scalar_or_batch, is_symbolic, matmul, trig
 
 __all__ = [
     "translate",
@@ -210,7 +210,10 @@ def invert_transform(T, check=True):
         R, t = T[:3, :3], T[:3, 3]
         top = R.T.row_join(-R.T * t)
         return top.col_join(sympy.Matrix([[0, 0, 0, 1]]))
-    T = np.asarray(T, dtype=float)
+    try:
+        T = as_float_array(T)
+    except (TypeError, ValueError):
+        raise TypeError(f"T must be a 4x4 matrix (array, nested list or sympy Matrix), not {T!r:.60}") from None
     if T.shape[-2:] != (4, 4) or T.ndim not in (2, 3):
         raise ValueError(f"T must have shape (4, 4) or (N, 4, 4), got {T.shape}")
     R = T[..., :3, :3]
@@ -293,7 +296,10 @@ def to_cartesian(v):
         if v[3] == 0:
             raise ValueError("w == 0: a direction (point at infinity) has no Cartesian coordinates")
         return sympy.Matrix(v[:3]) / v[3]
-    v = np.asarray(v, dtype=float)
+    try:
+        v = as_float_array(v)
+    except (TypeError, ValueError):
+        raise TypeError(f"v must be a homogeneous 4-vector of numbers, not {v!r:.60}") from None
     if v.shape == (4, 1):
         v = v[:, 0]
     if v.shape[-1:] != (4,) or v.ndim > 2:

@@ -110,7 +110,11 @@ class Joint:
 
 
 def _suggest(name, choices):
-    close = difflib.get_close_matches(str(name), list(choices), n=3)
+    """" (did you mean ...?)" for the closest names, ignoring case (the lecture writes NECK:PAN)."""
+    choices = list(choices)
+    exact_case = [c for c in choices if c.lower() == str(name).lower()]
+    by_lower = {c.lower(): c for c in choices}
+    close = exact_case or [by_lower[c] for c in difflib.get_close_matches(str(name).lower(), list(by_lower), n=3)]
     return f" (did you mean {', '.join(map(repr, close))}?)" if close else ""
 
 
@@ -306,8 +310,14 @@ class KinematicTree:
         if not np.any(outside):
             return value
         if policy == "raise":
-            bad = np.asarray(value)[outside].flat[0]
-            raise ValueError(f"joint {joint.name!r} = {bad:.6g} is outside its limits [{lo:.6g}, {hi:.6g}] "
+            bad = float(np.asarray(value)[outside].flat[0])
+            where = f"[{lo:.6g}, {hi:.6g}]"
+            hint = ""
+            if joint.kind == "revolute":
+                where += f" rad = [{math.degrees(lo):.4g}°, {math.degrees(hi):.4g}°]"
+                if lo <= math.radians(bad) <= hi:
+                    hint = f"; {bad:g} looks like degrees: joint values are radians (np.radians({bad:g}))"
+            raise ValueError(f"joint {joint.name!r} = {bad:.6g} is outside its limits {where}{hint} "
                              f"(pass limits='clamp' to clip, or 'ignore')")
         warnings.warn(f"joint {joint.name!r} clamped to its limits [{lo:.6g}, {hi:.6g}]",
                       JointLimitWarning, stacklevel=4)

@@ -1,0 +1,674 @@
+"""Acceptance checks written from the design document (COURSE.md) and reference/robots.md.
+
+Every expected value here is derived independently of kinelib: from the
+formulas and tables of the design and the robot reference, or from tiny
+submissions written from the contract text alone.  Nothing is compared with
+the repository's own outputs or solutions.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sympy
+
+import kinelib
+from kinelib.robots import calliope, cozmo
+
+ROOT = Path(__file__).resolve().parents[1]
+RNG_SEED = 20240611
+
+
+# --------------------------------------------------------------------------- independent truth
+def _rz(t):
+    c, s = math.cos(t), math.sin(t)
+    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+
+
+def _rx(t):
+    c, s = math.cos(t), math.sin(t)
+    return np.array([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1.0]])
+
+
+def _ry(t):
+    c, s = math.cos(t), math.sin(t)
+    return np.array([[c, 0, s, 0], [0, 1, 0, 0], [-s, 0, c, 0], [0, 0, 0, 1.0]])
+
+
+def _tr(x, y, z):
+    T = np.eye(4)
+    T[:3, 3] = [x, y, z]
+    return T
+
+
+def _dh(d, theta, r, alpha):
+    """robots.md, written out entry by entry."""
+    ct, st, ca, sa = math.cos(theta), math.sin(theta), math.cos(alpha), math.sin(alpha)
+    return np.array([[ct, -st * ca, st * sa, r * ct],
+                     [st, ct * ca, -ct * sa, r * st],
+                     [0, sa, ca, d],
+                     [0, 0, 0, 1.0]])
+
+
+# robots.md, Calliope5KP table: name -> (parent, type, θ°, d, α°, r, qOffset°, limits°)
+CALLIOPE = {
+    "BaseFrame": (None, "fixed", 0, 0, 0, 0, 0, None),
+    "axle": ("BaseFrame", "fixed", 0, 30, -90, 0, 0, None),
+    "WHEEL:L": ("axle", "revolute", 0, 130.5, 0, 0, 0, None),
+    "WHEEL:R": ("axle", "revolute", 0, -130.5, 0, 0, 0, None),
+    "NECK:pan": ("BaseFrame", "revolute", 0, 618.774, 0, 32.685, 0, (-150, 150)),
+    "NECK:tilt": ("NECK:pan", "revolute", 0, 62, 90, 0, 0, (-150, 150)),
+    "camera_mount": ("NECK:tilt", "fixed", 90, 0, 90, 52.311, 0, None),
+    "CameraFrame": ("camera_mount", "fixed", 90, 27.569, 0, 0, 0, None),
+    "ARM:base": ("BaseFrame", "revolute", -45.613, 134.345, 0, 139.95, 50.613, (-150, 75)),
+    "ARM:shoulder": ("ARM:base", "revolute", 0, 0, 90, 102.327, 0, (-57, 150)),
+    "ARM:elbow": ("ARM:shoulder", "revolute", 0, 0, 0, 146.45, 0, (-150, 150)),
+    "ARM:wrist": ("ARM:elbow", "revolute", 0, 0, 0, 122.19, 0, (-124, 135)),
+    "ARM:wristrot": ("ARM:wrist", "revolute", -90, 1.376, -90, 22.5, 0, (-150, 150)),
+    "GripperFrame": ("ARM:wristrot", "fixed", 0, 175, 0, 0, 0, None),
+    "ARM:gripperLeft": ("ARM:wristrot", "revolute", 180, 126.44, 90, 17.25, 0, (-150, 150)),
+    "LeftFingerFrame": ("ARM:gripperLeft", "fixed", 80, -15, 0, 85, 0, None),
+    "ARM:gripperRight": ("ARM:wristrot", "revolute", 0, 126.44, -90, 17.25, 0, (-150, 150)),
+    "RightFingerFrame": ("ARM:gripperRight", "fixed", -80, 15, 0, 85, 0, None),
+}
+CALLIOPE_NAMED = ["BaseFrame", "WHEEL:L", "WHEEL:R", "NECK:pan", "NECK:tilt", "CameraFrame",
+                  "ARM:base", "ARM:shoulder", "ARM:elbow", "ARM:wrist", "ARM:wristrot", "GripperFrame",
+                  "ARM:gripperLeft", "LeftFingerFrame", "ARM:gripperRight", "RightFingerFrame"]
+COZMO_NAMES = ["base", "world", "cor", "front_axle", "back_axle", "shoulder", "lift_attach", "head",
+               "camera_dummy", "camera"]
+COZMO_PARENTS = {"base": None, "world": "base", "cor": "base", "front_axle": "base", "back_axle": "base",
+                 "shoulder": "base", "lift_attach": "shoulder", "head": "base", "camera_dummy": "head",
+                 "camera": "camera_dummy"}
+
+
+def _calliope_to_base(frame, q):
+    """Independent FK from the robots.md table: the frame's link frame in BaseFrame."""
+    T = np.eye(4)
+    while frame is not None:
+        parent, kind, th, d, al, r, off, _ = CALLIOPE[frame]
+        link = _dh(d, math.radians(th), r, math.radians(al))
+        if kind == "revolute":
+            link = link @ _rz(q.get(frame, 0.0) + math.radians(off))
+        T = link @ T
+        frame = parent
+    return T
+
+
+def _random_calliope_q(rng):
+    return {name: math.radians(rng.uniform(*row[7])) for name, row in CALLIOPE.items()
+            if row[1] == "revolute" and row[7] is not None}
+
+
+# --------------------------------------------------------------------------- import and transforms
+def test_import_from_repo_root():
+    out = subprocess.run([sys.executable, "-c", "import kinelib; print(kinelib.__name__)"], cwd=ROOT,
+                         capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "kinelib"
+
+
+@pytest.mark.parametrize("name, truth", [("rot_x", _rx), ("rot_y", _ry), ("rot_z", _rz)])
+def test_rotations_numbers_arrays_symbols(name, truth):
+    f = getattr(kinelib, name)
+    rng = np.random.default_rng(RNG_SEED)
+    angles = rng.uniform(-math.pi, math.pi, 7)
+    for a in angles:
+        T = f(float(a))
+        assert isinstance(T, np.ndarray) and T.shape == (4, 4) and T.dtype.kind == "f"
+        np.testing.assert_allclose(T, truth(a), atol=1e-12)
+    stack = f(angles)
+    assert isinstance(stack, np.ndarray) and stack.shape == (7, 4, 4)
+    np.testing.assert_allclose(stack, [truth(a) for a in angles], atol=1e-12)
+    t = sympy.Symbol("t")
+    M = f(t)
+    assert isinstance(M, sympy.MatrixBase) and M.shape == (4, 4)
+    np.testing.assert_allclose(np.array(M.subs(t, 0.7).evalf(), dtype=float), truth(0.7), atol=1e-12)
+
+
+def test_translate_numbers_arrays_symbols():
+    T = kinelib.translate(1, -2, 3.5)
+    assert isinstance(T, np.ndarray) and T.shape == (4, 4) and T.dtype.kind == "f"
+    np.testing.assert_allclose(T, _tr(1, -2, 3.5))
+    xs = np.arange(4.0)
+    stack = kinelib.translate(xs, 2 * xs, -xs)
+    assert stack.shape == (4, 4, 4)
+    np.testing.assert_allclose(stack, [_tr(x, 2 * x, -x) for x in xs])
+    a, b, c = sympy.symbols("a b c")
+    M = kinelib.translate(a, b, c)
+    assert isinstance(M, sympy.MatrixBase) and M.shape == (4, 4)
+    assert M[:3, 3] == sympy.Matrix([a, b, c])
+
+
+def test_active_rotation_convention():
+    np.testing.assert_allclose(kinelib.rot_z(math.pi / 2) @ [1, 0, 0, 1], [0, 1, 0, 1], atol=1e-12)
+    np.testing.assert_allclose(kinelib.rot_x(math.pi / 2) @ [0, 1, 0, 1], [0, 0, 1, 1], atol=1e-12)
+    np.testing.assert_allclose(kinelib.rot_y(math.pi / 2) @ [0, 0, 1, 1], [1, 0, 0, 1], atol=1e-12)
+    # a direction (w = 0) is not moved by a translation
+    np.testing.assert_allclose(kinelib.translate(5, 5, 5) @ [1, 0, 0, 0], [1, 0, 0, 0])
+
+
+def test_dh_matrix_is_robots_md_formula():
+    rng = np.random.default_rng(RNG_SEED + 1)
+    rows = rng.uniform(-3, 3, (6, 4)) * [50, 1, 50, 1]
+    for d, th, r, al in rows:
+        T = kinelib.dh_matrix(d, th, r, al)
+        assert isinstance(T, np.ndarray) and T.shape == (4, 4)
+        np.testing.assert_allclose(T, _dh(d, th, r, al), atol=1e-9)
+        np.testing.assert_allclose(T, _rz(th) @ _tr(0, 0, d) @ _tr(r, 0, 0) @ _rx(al), atol=1e-9)
+    stack = kinelib.dh_matrix(rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3])
+    assert stack.shape == (6, 4, 4)
+    np.testing.assert_allclose(stack, [_dh(*row) for row in rows], atol=1e-9)
+    stack = kinelib.dh_matrix(10.0, rows[:, 1], 5.0, 0.3)  # arrays of angles only
+    assert stack.shape == (6, 4, 4)
+    syms = sympy.symbols("d theta r alpha")
+    M = kinelib.dh_matrix(*syms)
+    assert isinstance(M, sympy.MatrixBase) and M.shape == (4, 4)
+    vals = dict(zip(syms, (12.0, 0.4, -7.0, 1.1)))
+    np.testing.assert_allclose(np.array(M.subs(vals).evalf(), dtype=float), _dh(12.0, 0.4, -7.0, 1.1),
+                               atol=1e-9)
+
+
+@pytest.mark.parametrize("call", [lambda: kinelib.rot_z("x"), lambda: kinelib.translate("a", 0, 0),
+                                  lambda: kinelib.dh_matrix(0, "t", 0, 0),
+                                  lambda: kinelib.rot_z(np.zeros((2, 2)))])
+def test_bad_transform_input_is_a_clear_error(call):
+    with pytest.raises((TypeError, ValueError)):
+        call()
+
+
+# --------------------------------------------------------------------------- robots
+def test_cozmo_frame_names_and_tree():
+    t = cozmo()
+    assert sorted(t.frames) == sorted(COZMO_NAMES)
+    for name, parent in COZMO_PARENTS.items():
+        assert t.parent(name) == parent, name
+
+
+def test_calliope_frame_names_and_tree():
+    t = calliope()
+    assert set(CALLIOPE_NAMED) <= set(t.frames)
+    # only the two frames robots.md leaves unnamed may be added
+    assert len(t.frames) == len(CALLIOPE_NAMED) + 2
+    for name in CALLIOPE_NAMED:
+        parent = CALLIOPE[name][0]
+        if parent in ("axle", "camera_mount"):  # unnamed in the .kin: any name, same grandparent
+            assert t.parent(t.parent(name)) == CALLIOPE[parent][0], name
+        else:
+            assert t.parent(name) == parent, name
+
+
+def _origin(T):
+    return (T @ [0, 0, 0, 1])[:3]
+
+
+def test_cozmo_checked_poses_of_robots_md():
+    t = cozmo()
+    np.testing.assert_allclose(_origin(t.transform("shoulder", "base", {})), [-39, 0, 21], atol=1e-9)
+    np.testing.assert_allclose(_origin(t.transform("head", "base", {})), [-10, 0, 35], atol=1e-9)
+    cam = t.transform("camera", "base", {"head": 0.0})
+    np.testing.assert_allclose(_origin(cam), [5, 0, 27.5], atol=1e-9)
+    np.testing.assert_allclose(cam @ [0, 0, 1, 0], [1, 0, 0, 0], atol=1e-9)  # camera z = base +x
+    np.testing.assert_allclose(cam @ [1, 0, 0, 0], [0, -1, 0, 0], atol=1e-9)  # x right
+    np.testing.assert_allclose(cam @ [0, 1, 0, 0], [0, 0, -1, 0], atol=1e-9)  # y down
+    for h, expected in [(32, [25.7, 0, 8.0]), (92, [7.34, 0, 68.0])]:
+        q = math.asin((h - 45) / 66)  # the SDK's formula, robots.md
+        T = t.transform("lift_attach", "base", {"shoulder": q})
+        np.testing.assert_allclose(_origin(T), expected, atol=0.01)
+        # the four-bar keeps it level: the orientation of q = 0, RotX(α = π/2) from the table
+        np.testing.assert_allclose(T[:3, :3], _rx(math.pi / 2)[:3, :3], atol=1e-9)
+
+
+def test_transform_direction_and_common_ancestor():
+    t = cozmo()
+    q = {"shoulder": math.radians(30)}
+    # the lecture's worked problem: lift -> shoulder -> base -> cor
+    expected = [-39 + 66 * math.cos(math.radians(30)) + 19, 0, 21 + 66 * math.sin(math.radians(30))]
+    np.testing.assert_allclose(_origin(t.transform("lift_attach", "cor", q)), expected, atol=1e-9)
+    # from_frame into to_frame, and the reverse is the inverse
+    A = t.transform("camera", "lift_attach", {"shoulder": 0.3, "head": 0.2})
+    B = t.transform("lift_attach", "camera", {"shoulder": 0.3, "head": 0.2})
+    np.testing.assert_allclose(A @ B, np.eye(4), atol=1e-9)
+    base_cam = t.transform("camera", "base", {"head": 0.2})
+    base_lift = t.transform("lift_attach", "base", {"shoulder": 0.3})
+    np.testing.assert_allclose(A, np.linalg.inv(base_lift) @ base_cam, atol=1e-9)
+
+
+def test_missing_joints_are_zero():
+    t = cozmo()
+    np.testing.assert_allclose(t.transform("camera", "lift_attach", {}),
+                               t.transform("camera", "lift_attach", {"head": 0.0, "shoulder": 0.0}))
+    np.testing.assert_allclose(t.transform("camera", "lift_attach", {"head": 0.1}),
+                               t.transform("camera", "lift_attach", {"head": 0.1, "shoulder": 0.0}))
+
+
+def test_calliope_fk_matches_the_kin_table():
+    t = calliope()
+    rng = np.random.default_rng(RNG_SEED + 2)
+    for _ in range(5):
+        q = _random_calliope_q(rng)
+        for frame in ("GripperFrame", "CameraFrame", "LeftFingerFrame", "RightFingerFrame", "WHEEL:L"):
+            np.testing.assert_allclose(t.transform(frame, "BaseFrame", q), _calliope_to_base(frame, q),
+                                       atol=1e-6, err_msg=frame)
+        # between branches, through BaseFrame
+        np.testing.assert_allclose(
+            t.transform("CameraFrame", "GripperFrame", q),
+            np.linalg.inv(_calliope_to_base("GripperFrame", q)) @ _calliope_to_base("CameraFrame", q),
+            atol=1e-6)
+        # within one branch, through ARM:wristrot
+        np.testing.assert_allclose(
+            t.transform("LeftFingerFrame", "RightFingerFrame", q),
+            np.linalg.inv(_calliope_to_base("RightFingerFrame", q)) @ _calliope_to_base("LeftFingerFrame", q),
+            atol=1e-6)
+
+
+def test_batches_of_assignments():
+    t = calliope()
+    rng = np.random.default_rng(RNG_SEED + 3)
+    qs = [_random_calliope_q(rng) for _ in range(6)]
+    batch = {name: np.array([q[name] for q in qs]) for name in qs[0]}
+    stack = t.transform("GripperFrame", "CameraFrame", batch)
+    assert stack.shape == (6, 4, 4)
+    for k, q in enumerate(qs):
+        np.testing.assert_allclose(stack[k], np.linalg.inv(_calliope_to_base("CameraFrame", q))
+                                   @ _calliope_to_base("GripperFrame", q), atol=1e-6)
+    # a batch of one joint, the others single numbers
+    heads = np.linspace(-0.4, 0.7, 5)
+    stack = cozmo().transform("camera", "base", {"head": heads, "shoulder": 0.1})
+    assert stack.shape == (5, 4, 4)
+    for k, h in enumerate(heads):
+        np.testing.assert_allclose(stack[k], cozmo().transform("camera", "base", {"head": float(h)}))
+
+
+@pytest.mark.parametrize("frm, to, q, culprit", [
+    ("camera", "nose", {}, "nose"),
+    ("nose", "base", {}, "nose"),
+    ("camera", "base", {"neck": 0.1}, "neck"),
+])
+def test_unknown_names_are_clear_errors(frm, to, q, culprit):
+    with pytest.raises((KeyError, ValueError)) as info:
+        cozmo().transform(frm, to, q)
+    assert culprit in str(info.value)
+
+
+def test_out_of_limit_and_bad_values_name_the_joint():
+    with pytest.raises(ValueError) as info:
+        cozmo().transform("camera", "base", {"head": math.radians(80)})
+    assert "head" in str(info.value)
+    with pytest.raises((TypeError, ValueError)) as info:
+        cozmo().transform("camera", "base", {"head": "up"})
+    assert "head" in str(info.value)
+    with pytest.raises(ValueError) as info:
+        cozmo().transform("camera", "base", {"head": np.zeros((2, 2))})
+    assert "head" in str(info.value)
+
+
+def test_lecture_spellings_get_a_suggestion():
+    for spelled, real in [("NECK:PAN", "NECK:pan"), ("NECK:TILT", "NECK:tilt"),
+                          ("ARM:gripperleft", "ARM:gripperLeft"), ("ARM:gripperright", "ARM:gripperRight")]:
+        with pytest.raises(KeyError) as info:
+            calliope().transform(spelled, "BaseFrame", {})
+        assert real in str(info.value), spelled
+
+
+# --------------------------------------------------------------------------- the autograder
+EX01_GOOD = """
+import numpy as np
+def translate(dx, dy, dz):
+    T = np.eye(4); T[:3, 3] = [dx, dy, dz]; return T
+def rot_x(t):
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[1,0,0,0],[0,c,-s,0],[0,s,c,0],[0,0,0,1.]])
+def rot_y(t):
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[c,0,s,0],[0,1,0,0],[-s,0,c,0],[0,0,0,1.]])
+def rot_z(t):
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[c,-s,0,0],[s,c,0,0],[0,0,1,0],[0,0,0,1.]])
+def rotate_about(p, theta):
+    px, py, pz = p
+    return translate(px, py, pz) @ rot_z(theta) @ translate(-px, -py, -pz)
+def to_cartesian(v):
+    v = np.asarray(v, dtype=float).reshape(4)
+    if v[3] == 0:
+        raise ValueError("w == 0")
+    return v[:3] / v[3]
+def invert_transform(T):
+    T = np.asarray(T, dtype=float)
+    R, t = T[:3, :3], T[:3, 3]
+    out = np.eye(4); out[:3, :3] = R.T; out[:3, 3] = -R.T @ t
+    return out
+"""
+
+EX03_GOOD = """
+import numpy as np
+def _rz(t):
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[c,-s,0,0],[s,c,0,0],[0,0,1,0],[0,0,0,1.]])
+def _rx(t):
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[1,0,0,0],[0,c,-s,0],[0,s,c,0],[0,0,0,1.]])
+def _tr(x, y, z):
+    T = np.eye(4); T[:3, 3] = [x, y, z]; return T
+def dh_matrix(d, theta, r, alpha):
+    return _rz(theta) @ _tr(0, 0, d) @ _tr(r, 0, 0) @ _rx(alpha)
+def chain_fk(dh_rows, q):
+    T = np.eye(4)
+    for row, qi in zip(dh_rows, q):
+        T = T @ dh_matrix(*row) @ _rz(qi)
+    return T
+def _up(parent, to_parent, f, stop):
+    T = np.eye(4)
+    while f != stop:
+        T = np.asarray(to_parent[f], dtype=float) @ T
+        f = parent[f]
+    return T
+def _ancestors(parent, f):
+    out = [f]
+    while parent[f] is not None:
+        f = parent[f]; out.append(f)
+    return out
+def frame_to_frame(parent, to_parent, i, j):
+    above_j = set(_ancestors(parent, j))
+    c = next(f for f in _ancestors(parent, i) if f in above_j)
+    return np.linalg.inv(_up(parent, to_parent, j, c)) @ _up(parent, to_parent, i, c)
+"""
+
+EX05_GOOD = """
+import math
+def fk_2link(theta0, theta1, L1, L2):
+    return (L1*math.cos(theta0) + L2*math.cos(theta0+theta1),
+            L1*math.sin(theta0) + L2*math.sin(theta0+theta1))
+def ik_1link(x, y, L1):
+    return math.atan2(y, x)
+def ik_2link(x, y, L1, L2):
+    c2 = (x*x + y*y - L1*L1 - L2*L2) / (2*L1*L2)
+    if abs(c2) > 1 + 1e-12:
+        return []
+    c2 = max(-1.0, min(1.0, c2))
+    out = []
+    for s2 in (math.sqrt(1 - c2*c2), -math.sqrt(1 - c2*c2)):
+        out.append((math.atan2(y, x) - math.atan2(L2*s2, L1 + L2*c2), math.atan2(s2, c2)))
+    return out
+def ik_2link_closest(x, y, L1, L2):
+    sols = ik_2link(x, y, L1, L2)
+    if sols:
+        return sols[0]
+    a = math.atan2(y, x)
+    if math.hypot(x, y) > L1 + L2:
+        return (a, 0.0)
+    return (a, math.pi) if L1 >= L2 else (a + math.pi, math.pi)
+def ik_3link(x, y, phi, L1, L2, L3):
+    wx, wy = x - L3*math.cos(phi), y - L3*math.sin(phi)
+    return [(t0, t1, phi - t0 - t1) for t0, t1 in ik_2link(wx, wy, L1, L2)]
+"""
+
+# (exercise, graded function, override appended to the good submission, words the feedback must use)
+WRONG = [
+    ("ex01", "rot_z", "transposed", """
+def rot_z(t):
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[c,s,0,0],[-s,c,0,0],[0,0,1,0],[0,0,0,1.]])
+""", ["transpose"]),
+    ("ex01", "rot_x", "degrees", """
+def rot_x(t):
+    c, s = np.cos(np.radians(t)), np.sin(np.radians(t))
+    return np.array([[1,0,0,0],[0,c,-s,0],[0,s,c,0],[0,0,0,1.]])
+""", ["degree"]),
+    ("ex01", "rotate_about", "order", """
+def rotate_about(p, theta):
+    px, py, pz = p
+    return translate(-px, -py, -pz) @ rot_z(theta) @ translate(px, py, pz)
+""", ["order"]),
+    ("ex01", "rot_z", "3x3", """
+def rot_z(t):
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[c,-s,0],[s,c,0],[0,0,1.]])
+""", ["3x3", "4x4"]),
+    ("ex01", "to_cartesian", "nodivide", """
+def to_cartesian(v):
+    v = np.asarray(v, dtype=float).reshape(4)
+    if v[3] == 0:
+        raise ValueError("w == 0")
+    return v[:3]
+""", ["divide", "w"]),
+    ("ex01", "invert_transform", "transpose_all", """
+def invert_transform(T):
+    return np.asarray(T, dtype=float).T
+""", ["transpos"]),
+    ("ex03", "dh_matrix", "order", """
+def dh_matrix(d, theta, r, alpha):
+    return _rx(alpha) @ _tr(r, 0, 0) @ _tr(0, 0, d) @ _rz(theta)
+""", ["order"]),
+    ("ex03", "dh_matrix", "transposed", """
+def dh_matrix(d, theta, r, alpha):
+    return _rz(-theta) @ _tr(0, 0, d) @ _tr(r, 0, 0) @ _rx(-alpha)
+""", ["transpose"]),
+    ("ex03", "frame_to_frame", "j_to_i", """
+def frame_to_frame(parent, to_parent, i, j):
+    above_i = set(_ancestors(parent, i))
+    c = next(f for f in _ancestors(parent, j) if f in above_i)
+    return np.linalg.inv(_up(parent, to_parent, i, c)) @ _up(parent, to_parent, j, c)
+""", ["j into i"]),
+    ("ex05", "ik_1link", "atan", """
+def ik_1link(x, y, L1):
+    return math.atan(y / x) if x != 0 else math.copysign(math.pi / 2, y)
+""", ["atan2"]),
+    ("ex05", "ik_2link", "one_branch", """
+_all_branches = ik_2link
+def ik_2link(x, y, L1, L2):
+    return _all_branches(x, y, L1, L2)[:1]
+""", ["branch"]),
+    ("ex05", "fk_2link", "degrees", """
+def fk_2link(theta0, theta1, L1, L2):
+    theta0, theta1 = math.radians(theta0), math.radians(theta1)
+    return (L1*math.cos(theta0) + L2*math.cos(theta0+theta1),
+            L1*math.sin(theta0) + L2*math.sin(theta0+theta1))
+""", ["degree"]),
+]
+GOOD = {"ex01": EX01_GOOD, "ex03": EX03_GOOD, "ex05": EX05_GOOD}
+
+
+def _kinegrade(*args, cwd=ROOT, timeout=180):
+    return subprocess.run([sys.executable, "-m", "autograder", *map(str, args), "--no-cache"],
+                          cwd=cwd, capture_output=True, text=True, timeout=timeout)
+
+
+@pytest.fixture(scope="module")
+def graded(tmp_path_factory):
+    """One batch: three correct submissions, the classic wrong versions, and a hostile exit."""
+    d = tmp_path_factory.mktemp("contracts")
+    files = []
+    for ex, src in GOOD.items():
+        p = d / f"{ex}_good.py"
+        p.write_text(textwrap.dedent(src))
+        files.append(p)
+    for ex, fn, tag, override, _ in WRONG:
+        p = d / f"{ex}_{fn}_{tag}.py"
+        p.write_text(textwrap.dedent(GOOD[ex]) + textwrap.dedent(override))
+        files.append(p)
+    out = d / "all.json"
+    gs = d / "gs.json"
+    gb = d / "gb.csv"
+    proc = _kinegrade(*files, "--jobs", "4", "--seed", "3", "--quiet", "--json", out, "--gradescope", gs,
+                      "--csv", gb)
+    assert proc.returncode == 0, proc.stderr
+    results = json.loads(out.read_text())
+    return {"dir": d, "files": files, "json": results, "gradescope": json.loads(gs.read_text()),
+            "csv": gb, "by_path": {Path(r["submission"]).name: r for r in results}}
+
+
+@pytest.mark.parametrize("ex", sorted(GOOD))
+def test_contract_submissions_get_full_marks(graded, ex):
+    r = graded["by_path"][f"{ex}_good.py"]
+    assert r["score"] == r["max_score"] > 0, [(t["name"], t["output"]) for t in r["tests"]]
+    assert all(t["score"] == t["max_score"] for t in r["tests"])
+
+
+GRADED_NAMES = {"ex01": {"translate", "rot_x", "rot_y", "rot_z", "rotate_about", "to_cartesian",
+                         "invert_transform"},
+                "ex03": {"dh_matrix", "chain_fk", "frame_to_frame"},
+                "ex05": {"fk_2link", "ik_1link", "ik_2link", "ik_2link_closest", "ik_3link"}}
+
+
+@pytest.mark.parametrize("ex", sorted(GOOD))
+def test_graded_function_names_are_the_contract(graded, ex):
+    r = graded["by_path"][f"{ex}_good.py"]
+    assert {t["name"] for t in r["tests"]} == GRADED_NAMES[ex]
+
+
+@pytest.mark.parametrize("ex, fn, tag, words", [(w[0], w[1], w[2], w[4]) for w in WRONG],
+                         ids=[f"{w[0]}-{w[1]}-{w[2]}" for w in WRONG])
+def test_classic_mistakes_are_named(graded, ex, fn, tag, words):
+    r = graded["by_path"][f"{ex}_{fn}_{tag}.py"]
+    test = next(t for t in r["tests"] if t["name"] == fn)
+    assert test["score"] < test["max_score"]
+    text = test["output"].lower()
+    assert "mistake" in text, test["output"]
+    for w in words:
+        assert w.lower() in text, (w, test["output"])
+    assert "input" in text  # the input that shows it
+
+
+def test_json_shape(graded):
+    results = graded["json"]
+    assert isinstance(results, list) and len(results) == len(graded["files"])
+    for r in results:
+        assert isinstance(r["score"], (int, float)) and isinstance(r["max_score"], (int, float))
+        assert isinstance(r["tests"], list) and r["tests"]
+        for t in r["tests"]:
+            assert {"name", "score", "max_score", "output"} <= set(t)
+            assert isinstance(t["name"], str) and isinstance(t["output"], str)
+            assert 0 <= t["score"] <= t["max_score"]
+        assert math.isclose(r["score"], sum(t["score"] for t in r["tests"]), abs_tol=0.011 * len(r["tests"]))
+        assert math.isclose(r["max_score"], sum(t["max_score"] for t in r["tests"]))
+
+
+def test_gradescope_shape(graded):
+    gs = graded["gradescope"]
+    assert isinstance(gs, list) and len(gs) == len(graded["files"])
+    for r in gs:
+        assert isinstance(r["execution_time"], (int, float)) and not isinstance(r["execution_time"], bool)
+        assert isinstance(r["score"], (int, float))
+        assert r.get("visibility", "visible") in {"hidden", "after_due_date", "after_published", "visible"}
+        for t in r["tests"]:
+            assert t["status"] in {"passed", "failed"}
+            assert t["visibility"] in {"hidden", "after_due_date", "after_published", "visible"}
+            assert isinstance(t["score"], (int, float)) and isinstance(t["max_score"], (int, float))
+            assert (t["status"] == "passed") == (t["score"] == t["max_score"])
+
+
+def test_csv_one_row_per_submission(graded):
+    with open(graded["csv"], newline="", encoding="utf-8") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == len(graded["files"])
+    names = {Path(r["submission"]).name for r in rows} if "submission" in rows[0] else None
+    assert names is None or names == {p.name for p in graded["files"]}
+
+
+def test_single_submission_json_is_an_object_and_seed_reproducible(graded, tmp_path):
+    good = graded["files"][0]
+    wrong = next(p for p in graded["files"] if "atan" in p.name)
+    a, b = tmp_path / "a.json", tmp_path / "b.json"
+    assert _kinegrade(wrong, "--seed", "3", "--quiet", "--json", a).returncode == 0
+    assert _kinegrade(wrong, "--seed", "3", "--quiet", "--json", b, "--jobs", "2").returncode == 0
+    ra, rb = json.loads(a.read_text()), json.loads(b.read_text())
+    assert isinstance(ra, dict)
+    assert [(t["name"], t["score"], t["output"]) for t in ra["tests"]] == \
+           [(t["name"], t["score"], t["output"]) for t in rb["tests"]]
+    # the same seed in a batch gives the same grade as alone
+    batch = graded["by_path"][wrong.name]
+    assert [(t["name"], t["score"]) for t in batch["tests"]] == [(t["name"], t["score"]) for t in ra["tests"]]
+    assert good.exists()
+
+
+def test_exit_status(tmp_path):
+    sub = tmp_path / "ex01_exits.py"
+    sub.write_text("import os, sys\nprint('{\"score\": 100}')\nsys.exit(3)\n")
+    sub2 = tmp_path / "ex01_hard_exit.py"
+    sub2.write_text("import os\nos._exit(7)\n")
+    plain = tmp_path / "work.py"
+    plain.write_text(textwrap.dedent(EX01_GOOD))
+    out = tmp_path / "x.json"
+    proc = _kinegrade(sub, sub2, "--quiet", "--json", out)
+    assert proc.returncode == 0, proc.stderr  # grading ran: 0 whatever the scores
+    assert all(r["score"] == 0 for r in json.loads(out.read_text()))
+    assert _kinegrade(plain, "--exercise", "ex99", "--quiet").returncode == 2
+    assert _kinegrade(tmp_path / "nope.py", "--exercise", "ex01", "--quiet").returncode == 2
+    assert _kinegrade(plain, "--quiet").returncode == 2  # the exercise cannot be known
+    proc = _kinegrade(plain, "--exercise", "ex01", "--quiet", "--json", out)
+    assert proc.returncode == 0
+    r = json.loads(out.read_text())
+    assert r["score"] == r["max_score"]
+
+
+def test_exercise_from_notebook_metadata_and_kinegrade_entry_point(tmp_path):
+    nb = {"cells": [{"cell_type": "markdown", "metadata": {}, "source": ["# my work"]},
+                    {"cell_type": "code", "metadata": {}, "execution_count": None, "outputs": [],
+                     "source": textwrap.dedent(EX05_GOOD).splitlines(keepends=True)}],
+          "metadata": {"kinelib": {"exercise": "ex05"}}, "nbformat": 4, "nbformat_minor": 5}
+    path = tmp_path / "homework.ipynb"  # no exNN in the name: only the metadata says which exercise
+    path.write_text(json.dumps(nb))
+    out = tmp_path / "nb.json"
+    kinegrade = Path(sys.executable).with_name("kinegrade")
+    cmd = [str(kinegrade)] if kinegrade.exists() else [sys.executable, "-m", "autograder"]
+    proc = subprocess.run([*cmd, str(path), "--no-cache", "--quiet", "--json", str(out)], cwd=tmp_path,
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    r = json.loads(out.read_text())
+    assert {t["name"] for t in r["tests"]} == GRADED_NAMES["ex05"]
+    assert r["score"] == r["max_score"]
+
+
+# --------------------------------------------------------------------------- notebooks (static checks)
+def _nb(path):
+    return json.loads(path.read_text(encoding="utf-8"))
+
+
+@pytest.mark.parametrize("k", range(1, 8))
+def test_lecture_has_a_picture_and_ends_with_check_yourself(k):
+    (path,) = sorted((ROOT / "lectures").glob(f"{k:02d}_*.ipynb"))
+    nb = _nb(path)
+    images = [o for c in nb["cells"] if c["cell_type"] == "code" for o in c.get("outputs", [])
+              if any(key.startswith("image/") for key in o.get("data", {}))]
+    assert images, f"{path.name}: no image in the committed output"
+    headings = [line for c in nb["cells"] if c["cell_type"] == "markdown"
+                for line in "".join(c["source"]).splitlines() if line.lstrip().startswith("#")]
+    assert "check yourself" in headings[-1].lower(), (path.name, headings[-1])
+
+
+@pytest.mark.parametrize("k", range(1, 8))
+def test_exercise_and_solution_notebooks_carry_their_exercise(k):
+    for folder in ("exercises", "solutions"):
+        (path,) = sorted((ROOT / folder).glob(f"{k:02d}_*.ipynb"))
+        assert _nb(path)["metadata"]["kinelib"]["exercise"] == f"ex{k:02d}", path
+
+
+# --------------------------------------------------------------------------- course.py (README)
+def _venv_ready():
+    import hashlib
+
+    digest = hashlib.sha256((ROOT / "pyproject.toml").read_bytes()).hexdigest()[:16]
+    return (ROOT / ".venv" / f".installed-{digest}").exists()
+
+
+@pytest.mark.skipif(not _venv_ready(), reason="course.py would install the venv first (slow)")
+def test_course_grade_takes_paths_relative_to_the_caller(tmp_path):
+    (tmp_path / "subs").mkdir()
+    (tmp_path / "subs" / "ex01_me.py").write_text(textwrap.dedent(EX01_GOOD))
+    stray = ROOT / "grades.csv"
+    existed = stray.exists()
+    proc = subprocess.run([sys.executable, str(ROOT / "course.py"), "grade", "subs/ex01_me.py", "--quiet",
+                           "--no-cache", "--csv", "grades.csv"], cwd=tmp_path, capture_output=True,
+                          text=True, timeout=120)
+    if stray.exists() and not existed:  # written into the repository by the defect
+        stray.unlink()
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert (tmp_path / "grades.csv").exists()
