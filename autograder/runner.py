@@ -168,7 +168,7 @@ def _request(spec, sub, functions, cases, scratch_inside):
     # machinery that the locked-down child refuses): sympy for symbolic answers, pyplot for
     # submissions that draw
     preload = ["sympy"] if any(spec.function(n).points_at is not None for n in functions) else []
-    if any("matplotlib" in cell or "plt." in cell for cell in sub.cells):
+    if any("matplotlib" in cell["source"] or "plt." in cell["source"] for cell in sub.cells):
         preload.append("matplotlib.pyplot")
     return {"exercise": spec.exercise, "cells": sub.cells, "functions": fns, "off_limits": off,
             "scratch": scratch_inside, "preload": preload}
@@ -484,9 +484,45 @@ def grade(path: str, exercise: str | None = None, seed: int = 0, limits: sandbox
         except Exception as exc:  # noqa: BLE001 - the values came from the child: never crash on them
             report.tests.append(TestResult(g.name, 0.0, float(g.points), 0, len(results[g.name]),
                                            f"the grader could not score this function ({type(exc).__name__})"))
+    try:
+        _point_at_failing_helpers(report.tests, sub.cells)
+    except Exception:  # noqa: BLE001 - a hint is not worth a crash
+        pass
     report.score = round(sum(t.score for t in report.tests), 2)
     report.execution_time = time.monotonic() - t0
     return report
+
+
+def calls_between(cells, names) -> dict:
+    """``{function: graded functions its body calls}``, read from the source (parsed, never run)."""
+    import ast
+
+    calls = {}
+    for cell in cells:
+        try:
+            tree = ast.parse(cell["source"])
+        except (SyntaxError, ValueError, TypeError, KeyError, RecursionError, MemoryError):
+            continue
+        for node in tree.body:
+            if isinstance(node, ast.FunctionDef) and node.name in names:
+                called = {n.func.id for n in ast.walk(node)
+                          if isinstance(n, ast.Call) and isinstance(n.func, ast.Name)}
+                calls[node.name] = sorted((called & names) - {node.name})
+    return calls
+
+
+def _point_at_failing_helpers(tests, cells):
+    """A failing function that calls another failing graded function is told to fix that one first."""
+    failed = {t.name for t in tests if t.status != "passed"}
+    if len(failed) < 2:
+        return
+    calls = calls_between(cells, {t.name for t in tests})
+    for t in tests:
+        culprits = [n for n in calls.get(t.name, []) if n in failed]
+        if t.name in failed and culprits:
+            names = " and ".join(f"your {n}" for n in culprits)
+            t.output += (f"\nit calls {names}, which fails its own test: fix "
+                         f"{'that' if len(culprits) == 1 else 'those'} first")
 
 
 def grade_functions_in_process(spec, functions: dict, public_only: bool = True, seed: int = 0):

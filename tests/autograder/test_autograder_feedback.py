@@ -1,0 +1,53 @@
+"""Feedback a student reads: stubs, helpers that fail, and the batch summary."""
+
+import json
+import os
+import subprocess
+import sys
+
+from _ag_helpers import REPO, solution_source
+
+from autograder.runner import calls_between
+
+
+def _grade(tmp_path, *sources):
+    paths = []
+    for k, src in enumerate(sources):
+        path = tmp_path / f"ex01_s{k}.py"
+        path.write_text(src)
+        paths.append(str(path))
+    out = tmp_path / "r.json"
+    proc = subprocess.run([sys.executable, "-m", "autograder", *paths, "--json", str(out), "--no-cache"],
+                          cwd=REPO, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    data = json.loads(out.read_text())
+    return (data if isinstance(data, list) else [data]), proc.stdout
+
+
+def test_calls_between_reads_the_source_without_running_it():
+    cells = [{"source": "def rotate_about(p, t):\n    return translate(*p) @ rot_z(t) @ np.eye(4)\n"},
+             {"source": "def rot_z(t):\n    raise SystemExit\n"},
+             {"source": "this is not python"}]
+    calls = calls_between(cells, {"rotate_about", "rot_z", "translate"})
+    assert calls == {"rotate_about": ["rot_z", "translate"], "rot_z": []}
+
+
+def test_a_function_that_calls_a_failing_one_is_told_to_fix_that_first(tmp_path):
+    slides_rot_z = ("\n\ndef rot_z(theta):\n    c, s = np.cos(theta), np.sin(theta)\n"
+                    "    return np.array([[c, s, 0, 0], [-s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])\n")
+    (report,), _ = _grade(tmp_path, solution_source("ex01") + slides_rot_z)
+    tests = {t["name"]: t for t in report["tests"]}
+    assert tests["rot_z"]["score"] == 0
+    assert "it calls your rot_z, which fails its own test" in tests["rotate_about"]["output"]
+    assert "it calls" not in tests["rot_z"]["output"]
+    assert "it calls" not in tests["translate"]["output"]
+
+
+def test_stubs_say_not_implemented_and_a_batch_ends_with_a_summary(tmp_path):
+    stub = ("# exercise: ex01\n" + "".join(
+        f"def {name}(*args):\n    raise NotImplementedError('your code here')\n\n"
+        for name in ("translate", "rot_x", "rot_y", "rot_z", "rotate_about", "to_cartesian", "invert_transform")))
+    reports, stdout = _grade(tmp_path, stub, solution_source("ex01"))
+    assert reports[0]["score"] == 0 and reports[1]["score"] == reports[1]["max_score"]
+    assert all("not implemented yet" in t["output"] for t in reports[0]["tests"])
+    assert "2 submissions: mean 50% of the points, lowest 0%, highest 100%; 1 with full marks" in stdout
