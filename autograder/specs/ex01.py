@@ -199,12 +199,12 @@ def invert_unrotated_translation(T):
 
 _DEGREES = "you used degrees: the course's angles are radians (np.sin/np.cos take radians)"
 _TRANSPOSED = ("your {f} is the transpose of the active rotation (the slides' form): "
-               "with column vectors, {f}(π/2) must turn the first axis onto the next one")
+               "with column vectors, {f}(π/2) must turn {a} onto {b}, and your matrix turns it onto −{b}")
 
 SPEC = Spec(
     exercise="ex01",
     title="Homogeneous coordinates",
-    version="1",
+    version="2",
     functions=[
         Graded(
             name="translate", points=1, reference="kinelib.translate",
@@ -216,21 +216,23 @@ SPEC = Spec(
         Graded(
             name="rot_x", points=1, reference="kinelib.rot_x",
             generate=_angles, public=[(np.pi / 2,), (0.3,)], compare=compare_pose,
-            mistakes=[Mistake("transposed rotation", _TRANSPOSED.format(f="rot_x"), rot_x_transposed),
+            mistakes=[Mistake("transposed rotation", _TRANSPOSED.format(f="rot_x", a="y", b="z"),
+                              rot_x_transposed),
                       Mistake("degrees", _DEGREES, rot_x_degrees)],
         ),
         Graded(
             name="rot_y", points=1, reference="kinelib.rot_y",
             generate=_angles, public=[(np.pi / 2,), (0.3,)], compare=compare_pose,
             mistakes=[Mistake("transposed rotation",
-                              _TRANSPOSED.format(f="rot_y") + " (rot_y is the one where +sin sits "
-                              "top right: z turns onto x)", rot_y_transposed),
+                              _TRANSPOSED.format(f="rot_y", a="z", b="x") + " (rot_y is the one "
+                              "where +sin sits top right)", rot_y_transposed),
                       Mistake("degrees", _DEGREES, rot_y_degrees)],
         ),
         Graded(
             name="rot_z", points=1, reference="kinelib.rot_z",
             generate=_angles, public=[(np.pi / 2,), (0.3,)], compare=compare_pose,
-            mistakes=[Mistake("transposed rotation (slides' form)", _TRANSPOSED.format(f="rot_z"),
+            mistakes=[Mistake("transposed rotation (slides' form)",
+                              _TRANSPOSED.format(f="rot_z", a="x", b="y"),
                               rot_z_slides),
                       Mistake("degrees", _DEGREES, rot_z_degrees),
                       Mistake("3x3 instead of 4x4",

@@ -234,6 +234,14 @@ def fk_2link_sym_order(theta0, theta1, L1, L2):
     return sp.Matrix([tip[0], tip[1]])
 
 
+def fk_2link_sym_homogeneous(theta0, theta1, L1, L2):
+    import sympy as sp
+    Rz = lambda t: sp.Matrix([[sp.cos(t), -sp.sin(t), 0, 0], [sp.sin(t), sp.cos(t), 0, 0], [0, 0, 1, 0],  # noqa: E731
+                              [0, 0, 0, 1]])
+    Tx = lambda x: sp.Matrix([[1, 0, 0, x], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])  # noqa: E731
+    return Rz(theta0) * Tx(L1) * Rz(theta1) * Tx(L2) * sp.Matrix([0, 0, 0, 1])
+
+
 def rotation_center_slides(dx, dy, theta):
     import sympy as sp
     cx, cy = sp.symbols("c_x c_y", real=True)
@@ -281,7 +289,7 @@ _SLIDES = "your rotation is the transpose of the active one (the slides' form): 
 SPEC = Spec(
     exercise="ex02",
     title="Symbolic transforms with sympy",
-    version="1",
+    version="2",
     functions=[
         _graded("rotate_about_sym", 2, "kinelib.rotate_about", ("p_x", "p_y", "theta"),
                 ("offset", "offset", "angle"), ("a", "b", "phi"), _rotate_about_at,
@@ -312,7 +320,9 @@ SPEC = Spec(
                   "at θ0 + θ1", fk_2link_sym_absolute),
                  ("sin and cos swapped", "x uses cos and y uses sin", fk_2link_sym_swapped),
                  ("multiplication order reversed", _ORDER + ": RotZ(θ0)·Translate(L1)·RotZ(θ1)·"
-                  "Translate(L2) applied to the origin", fk_2link_sym_order)],
+                  "Translate(L2) applied to the origin", fk_2link_sym_order),
+                 ("homogeneous tip returned", "you returned the homogeneous tip [x, y, 0, 1]: return only "
+                  "its first two entries, as the 2×1 Matrix [x, y]", fk_2link_sym_homogeneous)],
                 ),
         _graded("rotation_center_sym", 3, "kinelib.rotate_about", ("dx", "dy", "theta"),
                 ("offset", "offset", "turn"), ("m", "n", "t"), _center_at,

@@ -150,17 +150,6 @@ def chain_fk_q_first(dh_rows, q):
     return T
 
 
-def chain_fk_q_added_to_theta(dh_rows, q):
-    import numpy as np
-    T = np.eye(4)
-    for (d, theta, r, alpha), qi in zip(dh_rows, q):
-        theta = theta + qi
-        ct, st, ca, sa = np.cos(theta), np.sin(theta), np.cos(alpha), np.sin(alpha)
-        T = T @ np.array([[ct, -st * ca, st * sa, r * ct], [st, ct * ca, -ct * sa, r * st],
-                          [0, sa, ca, d], [0, 0, 0, 1.0]])
-    return T
-
-
 def chain_fk_reversed(dh_rows, q):
     import numpy as np
     T = np.eye(4)
@@ -230,7 +219,7 @@ _ORDER = ("the multiplication order is reversed: with column vectors the transfo
 SPEC = Spec(
     exercise="ex03",
     title="Reference frames, chains and trees",
-    version="1",
+    version="2",
     functions=[
         Graded(
             name="dh_matrix", points=3, reference="kinelib.dh_matrix",
@@ -280,6 +269,7 @@ SPEC = Spec(
                       Mistake("inverse by transposing", "transposing the whole matrix does not invert "
                               "the translation (T_cj = T_jc⁻¹, not T_jcᵀ)",
                               frame_to_frame_transposed_inverse)],
+            off_limits=("kinelib.common_ancestor",),
         ),
     ],
 )

@@ -63,8 +63,9 @@ def expected_bounding_box(parts, shoulder, head):
 
 
 def _heights(rng, n=8):
-    out = [(float(h),) for h in rng.uniform(32, 92, n - 2)]
-    return out + [(float(rng.uniform(10, 31)),), (float(rng.uniform(93, 120)),)]
+    out = [(float(h),) for h in rng.uniform(32, 92, n - 3)]
+    # the top of the range is still inside (asin(47/66), the upper limit); then one below, one above
+    return out + [(92.0,), (float(rng.uniform(10, 31)),), (float(rng.uniform(93, 120)),)]
 
 
 def _lift_angles(rng, n=8):
@@ -217,6 +218,26 @@ def camera_head_reversed(head):
     return dh(35, 0, -10, np.pi / 2) @ dh(0, -head, 0, 0) @ dh(0, -np.pi / 2, 7.5, -np.pi / 2) @ dh(15, -np.pi / 2, 0, 0)
 
 
+def camera_head_not_applied(head):
+    import numpy as np
+
+    def dh(d, theta, r, alpha):
+        ct, st, ca, sa = np.cos(theta), np.sin(theta), np.cos(alpha), np.sin(alpha)
+        return np.array([[ct, -st * ca, st * sa, r * ct], [st, ct * ca, -ct * sa, r * st],
+                         [0, sa, ca, d], [0, 0, 0, 1.0]])
+    return dh(35, 0, -10, np.pi / 2) @ dh(0, -np.pi / 2, 7.5, -np.pi / 2) @ dh(15, -np.pi / 2, 0, 0)
+
+
+def lift_attach_shoulder_not_applied(shoulder):
+    import numpy as np
+
+    def dh(d, theta, r, alpha):
+        ct, st, ca, sa = np.cos(theta), np.sin(theta), np.cos(alpha), np.sin(alpha)
+        return np.array([[ct, -st * ca, st * sa, r * ct], [st, ct * ca, -ct * sa, r * st],
+                         [0, sa, ca, d], [0, 0, 0, 1.0]])
+    return dh(0, 0, 19, 0) @ dh(21, 0, -39, np.pi / 2) @ dh(0, 0, 66, 0)
+
+
 def camera_degrees(head):
     import numpy as np
 
@@ -298,7 +319,7 @@ _BOX_PUBLIC = [
 SPEC = Spec(
     exercise="ex04",
     title="Forward kinematics for Cozmo",
-    version="1",
+    version="2",
     functions=[
         Graded(
             name="lift_angle", points=1, reference="kinelib.robots.cozmo_lift_angle",
@@ -336,7 +357,11 @@ SPEC = Spec(
                               "lift level): add RotZ(−shoulder) after its DH matrix", lift_attach_no_four_bar),
                       Mistake("degrees", _DEGREES, lift_attach_degrees),
                       Mistake("cor into lift_attach", "this maps cor coordinates into lift_attach, the "
-                              "inverse of what was asked", lift_attach_inverse)],
+                              "inverse of what was asked", lift_attach_inverse),
+                      Mistake("shoulder angle never applied", "the answer does not depend on the shoulder "
+                              "angle: the shoulder joint turns its link frame by RotZ(shoulder) after its DH "
+                              "matrix (and lift_attach by RotZ(−shoulder) after its own)",
+                              lift_attach_shoulder_not_applied)],
             off_limits=("kinelib.ik.cozmo_approach",),
         ),
         Graded(
@@ -348,6 +373,9 @@ SPEC = Spec(
                       Mistake("head turns the wrong way", "the head joint turns its link frame by "
                               "RotZ(+head) after its DH matrix (a positive head angle looks up)",
                               camera_head_reversed),
+                      Mistake("head angle never applied", "the answer does not depend on the head angle: "
+                              "the head joint turns its link frame by RotZ(head) after its DH matrix, before "
+                              "the two fixed camera frames", camera_head_not_applied),
                       Mistake("degrees", _DEGREES, camera_degrees),
                       Mistake("stopped at the head frame", "the camera is two fixed frames further: "
                               "camera_dummy and camera (robots.md)", camera_head_frame_only)],

@@ -118,6 +118,9 @@ def _two_link_cases(rng, n=8):
         if k == 3:
             a = rng.uniform(np.pi / 2 + 0.1, np.pi - 0.1)    # x < 0: where atan loses the quadrant
         cases.append((*_polar(r, a), L1, L2))
+    if n >= 8:  # the inner boundary, exactly (c2 = −1): both entries, the arm folded back
+        L1, L2 = _LENGTHS[7 % 4]
+        cases[7] = (-abs(L1 - L2), 0.0, L1, L2)
     return cases
 
 
@@ -327,6 +330,18 @@ def ik_2link_up_first(x, y, L1, L2):
     return out
 
 
+def ik_2link_theta0_sign(x, y, L1, L2):
+    import numpy as np
+    c2 = (x * x + y * y - L1 * L1 - L2 * L2) / (2 * L1 * L2)
+    if c2 * c2 > 1:
+        return []
+    out = []
+    for sign in (1, -1):
+        s2 = sign * np.sqrt(1 - c2 * c2)
+        out.append((float(np.arctan2(y, x) + np.arctan2(L2 * s2, L1 + L2 * c2)), float(np.arctan2(s2, c2))))
+    return out
+
+
 def ik_2link_atan(x, y, L1, L2):
     import numpy as np
     c2 = (x * x + y * y - L1 * L1 - L2 * L2) / (2 * L1 * L2)
@@ -431,7 +446,7 @@ _ATAN = ("atan instead of atan2 loses the quadrant: atan(y/x) cannot tell (x, y)
 SPEC = Spec(
     exercise="ex05",
     title="Inverse kinematics of planar arms",
-    version="1",
+    version="2",
     functions=[
         Graded(
             name="fk_2link", points=2, reference="kinelib.ik.planar_fk",
@@ -463,6 +478,9 @@ SPEC = Spec(
             mistakes=[Mistake("only one branch", _ONE_BRANCH, ik_2link_one_branch),
                       Mistake("elbow up first", _ORDER, ik_2link_up_first),
                       Mistake("atan instead of atan2", _ATAN, ik_2link_atan),
+                      Mistake("θ0 offset added", "θ0 = atan2(y, x) − atan2(s2·L2, L1 + c2·L2): the angle "
+                              "between the first link and the line to the target is subtracted (with +, each "
+                              "θ0 belongs to the other elbow's θ1)", ik_2link_theta0_sign),
                       Mistake("no reachability test", "test reachability first: the target is out of "
                               "reach when c2² > 1, then return []", ik_2link_no_reach_test,
                               detect=_nan_instead_of_empty)],

@@ -143,7 +143,7 @@ def _calliope_look_cases(rng, n=8):
 def _arm_cases(rng, n=8):
     out = []
     bx, by = 139.95 * math.cos(math.radians(-45.613)), 139.95 * math.sin(math.radians(-45.613))
-    while len(out) < n - 1:
+    while len(out) < n - 3:
         q = [float(rng.uniform(math.radians(lo), math.radians(hi))) for lo, hi in ARM_LIMITS_DEG]
         p = gripper_position(q)
         psi = q[0] + math.radians(5.0)
@@ -151,7 +151,20 @@ def _arm_cases(rng, n=8):
             continue
         pitch = _wrap(q[1] + q[2] + q[3])
         out.append((float(p[0]), float(p[1]), float(p[2]), pitch))
-    out.append((900.0, 200.0, 100.0, 0.0))  # out of reach
+    while len(out) < n - 1:
+        # ahead of the arm plane but with ARM:base outside −150° .. 75°: no solution inside the limits
+        q = [float(rng.uniform(math.radians(85), math.radians(200))),
+             *(float(rng.uniform(math.radians(lo), math.radians(hi))) for lo, hi in ARM_LIMITS_DEG[1:])]
+        p = gripper_position(q)
+        psi = q[0] + math.radians(5.0)
+        pitch = _wrap(q[1] + q[2] + q[3])
+        if (p[0] - bx) * math.cos(psi) + (p[1] - by) * math.sin(psi) >= 50 and not expected_arm(*p, pitch):
+            out.append((float(p[0]), float(p[1]), float(p[2]), pitch))
+    # out of reach, in a direction the base can face (the fully stretched arm is about 570 mm long)
+    psi = float(rng.uniform(math.radians(-140), math.radians(75)))
+    a = float(rng.uniform(650, 900))
+    out.append((round(bx + a * math.cos(psi), 3), round(by + a * math.sin(psi), 3),
+                round(float(rng.uniform(0, 300)), 3), round(float(rng.uniform(-1.5, 1.5)), 3)))
     return out
 
 
@@ -267,6 +280,12 @@ def same_solutions(expected, got: Value) -> bool:
 def lift_angle_for_z_sdk(z):
     import math
     q = math.asin(max(-1.0, min(1.0, (z - 45.0) / 66.0)))
+    return min(math.asin(47 / 66), max(math.asin(-13 / 66), q))
+
+
+def lift_angle_for_z_unclipped(z):
+    import math
+    q = math.asin((z - 21.0) / 66.0)
     return min(math.asin(47 / 66), max(math.asin(-13 / 66), q))
 
 
@@ -409,12 +428,15 @@ def arm_no_limits(x, y, z, pitch):
 
 # ----------------------------------------------------------------------------- the spec
 
+#: kinelib's planar solvers and its numerical IK: the notebook says "write your own"
+_PLANAR = ("kinelib.ik.two_link", "kinelib.ik.two_link_closest", "kinelib.ik.three_link",
+           "kinelib.ik.three_link_free", "kinelib.ik.solve")
 _CLAMP = "when no angle inside the limits works, return the nearest limit (the closest possible)"
 
 SPEC = Spec(
     exercise="ex06",
     title="Inverse kinematics for Cozmo and Calliope",
-    version="1",
+    version="2",
     functions=[
         Graded(
             name="lift_angle_for_z", points=2, reference="kinelib.ik.cozmo_approach",
@@ -425,7 +447,10 @@ SPEC = Spec(
                               lift_angle_for_z_sdk),
                       Mistake("limits ignored", "the shoulder moves only within asin(−13/66) .. "
                               "asin(47/66); " + _CLAMP, lift_angle_for_z_no_limits),
-                      Mistake("degrees", "you returned degrees: angles are radians", lift_angle_for_z_degrees)],
+                      Mistake("degrees", "you returned degrees: angles are radians", lift_angle_for_z_degrees),
+                      Mistake("asin of a number beyond ±1", "for a height more than 66 mm from the shoulder "
+                              "(z − 21)/66 is beyond ±1 and asin raises: clip it into [−1, 1] (or clamp z) "
+                              "before asin, then clamp the angle to the limits", lift_angle_for_z_unclipped)],
             off_limits=("kinelib.robots.cozmo_lift_angle", "kinelib.ik.cozmo_lift_for_height"),
         ),
         Graded(
@@ -469,6 +494,7 @@ SPEC = Spec(
                               "BaseFrame origin", look_pan_from_origin),
                       Mistake("offset on the wrong side", "the optical axis is *above* the tilt axis: "
                               "tilt = β − asin(52.311 / |D|)", look_offset_wrong_side)],
+            off_limits=("kinelib.ik.solve",),
         ),
         Graded(
             name="calliope_arm_ik", points=5, reference="kinelib.ik.calliope_arm",
@@ -489,6 +515,7 @@ SPEC = Spec(
                               arm_heading_offset_forgotten),
                       Mistake("joint limits ignored", "keep only the solutions inside the joint limits",
                               arm_no_limits)],
+            off_limits=_PLANAR,
         ),
     ],
 )

@@ -123,29 +123,57 @@ def judge_lm(args, expected, got: Value) -> Outcome:
     theta = got.array.reshape(-1)
     if not np.all(np.isfinite(theta)):
         return Outcome(False, "the answer contains NaN or infinity")
+    theta = _in_limit_range(theta, limits)
     lo, hi = np.asarray(limits, dtype=float).T
     if np.any(theta < lo - 1e-9) or np.any(theta > hi + 1e-9):
-        return Outcome(False, f"{short(theta)} is outside the joint limits {short(np.asarray(limits))}")
+        return Outcome(False, f"{short(got.array.reshape(-1))} is outside the joint limits "
+                              f"{short(np.asarray(limits))}")
     dist = float(np.linalg.norm(planar_fk(theta, lengths) - [x, y]))
     if dist <= expected + 1e-4:
         return Outcome(True)
     return Outcome(False, f"the tip ends {dist:.4g} mm from the target; {expected:.4g} mm is possible")
 
 
+def _in_limit_range(theta, limits):
+    """Each angle moved by a multiple of 2π into [lo − 1e-9, lo − 1e-9 + 2π): the same joint position.
+
+    The limits this spec uses lie inside (−π, π), so an angle equal to an in-limit one modulo 2π
+    (say 0.1 − 2π) is moved into the limits and judged as the configuration it is; an angle a
+    rounding error below ``lo`` stays where it is.
+    """
+    lo = np.asarray(limits, dtype=float)[:, 0] - 1e-9
+    theta = np.asarray(theta, dtype=float)
+    return np.where((theta >= lo) & (theta < lo + 2 * np.pi), theta, lo + np.mod(theta - lo, 2 * np.pi))
+
+
 def _outside_limits(args, expected, got):
-    if got.array is None or got.array.size != len(args[2]):
+    if got.array is None or got.array.size != len(args[2]) or not np.all(np.isfinite(got.array)):
         return False
     lo, hi = np.asarray(args[3], dtype=float).T
-    theta = got.array.reshape(-1)
+    theta = _in_limit_range(got.array.reshape(-1), args[3])
     return bool(np.any(theta < lo - 1e-9) or np.any(theta > hi + 1e-9))
 
 
 def _inside_but_short(args, expected, got):
     if got.array is None or got.array.size != len(args[2]) or _outside_limits(args, expected, got):
         return False
-    theta = got.array.reshape(-1)
+    theta = _in_limit_range(got.array.reshape(-1), args[3])
     return bool(np.all(np.isfinite(theta)) and
                 np.linalg.norm(planar_fk(theta, args[2]) - [args[0], args[1]]) > expected + 1e-4)
+
+
+def _undamped(args, expected, got):
+    """The undamped step where JᵀJ is invertible; where it is singular, any failure (an error or junk)."""
+    from .base import same_allclose
+    theta, target, L1, L2, damping = args
+    J = expected_jacobian(theta[0], theta[1], L1, L2)
+    if np.linalg.cond(J.T @ J) > 1e10:
+        return True
+    try:
+        wrong = dls_undamped(*args)
+    except Exception:  # noqa: BLE001
+        return False
+    return same_allclose(wrong, got)
 
 
 # ----------------------------------------------------------------------------- known mistakes
@@ -253,6 +281,15 @@ def dls_error_reversed(theta, target, L1, L2, damping):
     return t + np.linalg.solve(J.T @ J + damping ** 2 * np.eye(2), J.T @ e)
 
 
+def dls_undamped(theta, target, L1, L2, damping):
+    import numpy as np
+    t = np.array(theta, dtype=float)
+    s0, c0, s01, c01 = np.sin(t[0]), np.cos(t[0]), np.sin(t[0] + t[1]), np.cos(t[0] + t[1])
+    J = np.array([[-L1 * s0 - L2 * s01, -L2 * s01], [L1 * c0 + L2 * c01, L2 * c01]])
+    e = np.asarray(target, dtype=float) - np.array([L1 * c0 + L2 * c01, L1 * s0 + L2 * s01])
+    return t + np.linalg.solve(J.T @ J, J.T @ e)
+
+
 def dls_gradient_step(theta, target, L1, L2, damping):
     import numpy as np
     t = np.array(theta, dtype=float)
@@ -321,7 +358,7 @@ _ANALYTIC = ("kinelib.ik.two_link", "kinelib.ik.two_link_closest", "kinelib.ik.t
 SPEC = Spec(
     exercise="ex07",
     title="Numerical inverse kinematics",
-    version="1",
+    version="2",
     functions=[
         Graded(
             name="jacobian_2link", points=2, reference="kinelib.ik.jacobian",
@@ -362,7 +399,10 @@ SPEC = Spec(
                       Mistake("error reversed", "the error is target − f(θ)", dls_error_reversed),
                       Mistake("gradient step", "that is a gradient step θ + Jᵀe: solve "
                               "(JᵀJ + λ²I) Δθ = Jᵀe instead", dls_gradient_step),
-                      Mistake("returned the step", "return the new θ = θ + Δθ, not Δθ", dls_step_only)],
+                      Mistake("returned the step", "return the new θ = θ + Δθ, not Δθ", dls_step_only),
+                      Mistake("damping left out", "that is the undamped Gauss-Newton step (JᵀJ)⁻¹Jᵀe, "
+                              "which fails where J is singular (the stretched arm): add λ²I to JᵀJ, "
+                              "with λ = damping", dls_undamped, detect=_undamped)],
             off_limits=_NUMERICAL[:1],
         ),
         Graded(
