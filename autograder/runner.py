@@ -390,8 +390,12 @@ def score_function(g, case_results, public_count: int, max_shown: int = 3) -> Te
     mistake = None
     if used_own:
         score = 0.0
-        lines.append(f"no credit: your {g.name} calls {', '.join(used_own)}, kinelib's version of this very "
-                     f"function, which is off limits here; write it yourself")
+        if used_own == [g.reference]:
+            lines.append(f"no credit: your {g.name} calls {g.reference}, kinelib's version of this very "
+                         f"function, which is off limits here; write it yourself")
+        else:
+            lines.append(f"no credit: your {g.name} calls {', '.join(used_own)} from kinelib, which is off "
+                         f"limits in this exercise; write that part yourself")
     failing = [c for c in case_results if not c.outcome.ok]
     reasons = {c.outcome.detail for c in failing if c.value is None}
     stubbed = [c for c in failing if c.value is not None and c.value.error and c.value.error[0] == "NotImplementedError"]

@@ -78,7 +78,15 @@ def check(exercise: str, *functions, verbose: bool = True, _depth: int = 1) -> d
             if r is None:
                 print(f"{name}: not implemented yet")
             elif r.status == "passed":
-                print(f"{name}: all {r.total} public cases pass")
+                print(f"{name}: " + ("the public case passes" if r.total == 1 else
+                                     f"all {r.total} public cases pass"))
             else:
                 print(f"{name}: " + r.output.replace("\n", "\n    "))
-    return results
+    return CheckResults(results)
+
+
+class CheckResults(dict):
+    """``{function name: TestResult or None}``; shows nothing in a notebook (the feedback is printed)."""
+
+    def _ipython_display_(self):
+        pass
