@@ -488,6 +488,7 @@ def grade(path: str, exercise: str | None = None, seed: int = 0, limits: sandbox
         except Exception as exc:  # noqa: BLE001 - the values came from the child: never crash on them
             report.tests.append(TestResult(g.name, 0.0, float(g.points), 0, len(results[g.name]),
                                            f"the grader could not score this function ({type(exc).__name__})"))
+    _refuse_forbidden_calls(spec, report.tests, sub.cells)
     try:
         _point_at_failing_helpers(report.tests, sub.cells)
     except Exception:  # noqa: BLE001 - a hint is not worth a crash
@@ -497,8 +498,11 @@ def grade(path: str, exercise: str | None = None, seed: int = 0, limits: sandbox
     return report
 
 
-def calls_between(cells, names) -> dict:
-    """``{function: graded functions its body calls}``, read from the source (parsed, never run)."""
+def _called_names(cells) -> dict:
+    """``{top-level function: the last names of everything its body calls}`` (``np.linalg.inv`` -> ``inv``).
+
+    Read from the source: parsed, never run; a cell that does not parse is skipped.
+    """
     import ast
 
     calls = {}
@@ -508,11 +512,47 @@ def calls_between(cells, names) -> dict:
         except (SyntaxError, ValueError, TypeError, KeyError, RecursionError, MemoryError):
             continue
         for node in tree.body:
-            if isinstance(node, ast.FunctionDef) and node.name in names:
-                called = {n.func.id for n in ast.walk(node)
-                          if isinstance(n, ast.Call) and isinstance(n.func, ast.Name)}
-                calls[node.name] = sorted((called & names) - {node.name})
+            if isinstance(node, ast.FunctionDef):
+                calls[node.name] = {n.func.id if isinstance(n.func, ast.Name) else n.func.attr
+                                    for n in ast.walk(node)
+                                    if isinstance(n, ast.Call) and isinstance(n.func, (ast.Name, ast.Attribute))}
     return calls
+
+
+def calls_between(cells, names) -> dict:
+    """``{function: graded functions its body calls}``, read from the source (parsed, never run)."""
+    return {f: sorted((called & names) - {f}) for f, called in _called_names(cells).items() if f in names}
+
+
+def _reachable_calls(calls, start) -> set:
+    """The outside names called by ``start`` or by the submission's own functions it calls, transitively.
+
+    A function of the submission's own is followed, not counted (a student's own ``inv`` is fine).
+    """
+    seen, todo, names = {start}, [start], set()
+    while todo:
+        for name in calls.get(todo.pop(), ()):
+            if name not in calls:
+                names.add(name)
+            elif name not in seen:
+                seen.add(name)
+                todo.append(name)
+    return names
+
+
+def _refuse_forbidden_calls(spec, tests, cells):
+    """No credit for a function whose code calls what its task rules out (``Graded.forbidden_calls``)."""
+    rules = {g.name: g.forbidden_calls for g in spec.functions if g.forbidden_calls}
+    if not rules:
+        return
+    calls = _called_names(cells)
+    for t in tests:
+        hits = sorted(set(rules.get(t.name, {})) & _reachable_calls(calls, t.name))
+        if hits:
+            t.score = 0.0
+            why = "; ".join(rules[t.name][h] for h in hits)
+            t.output = (f"no credit: your {t.name} calls {', '.join(hits)}, which this part rules out ({why})\n"
+                        + t.output)
 
 
 def _point_at_failing_helpers(tests, cells):

@@ -165,6 +165,11 @@ class Graded:
         The sandbox substitutes each point into the returned sympy object and
         returns the numbers (see :func:`symbolic_points`); the arguments may
         contain :class:`Symbol` placeholders.
+    forbidden_calls : dict, optional
+        ``{name: why}``: calls the task rules out that are not kinelib's (e.g.
+        ``"inv"`` for ``np.linalg.inv`` or ``Matrix.inv``).  The grader reads the
+        submission's source (parsed, never run) and gives no credit when the
+        function, or a function of the submission it calls, calls one of them.
     """
 
     name: str
@@ -178,6 +183,7 @@ class Graded:
     expected: Callable | None = None
     off_limits: tuple = ()
     points_at: Callable | None = None
+    forbidden_calls: dict = field(default_factory=dict)
 
     def reference_function(self):
         """Import and return the kinelib reference (lazily: kinelib loads on first use)."""

@@ -269,7 +269,8 @@ def rotation_center_half(dx, dy, theta):
 # ----------------------------------------------------------------------------- the spec
 
 
-def _graded(name, points, reference, names, kinds, hidden_names, numeric, mistakes, off_limits=()):
+def _graded(name, points, reference, names, kinds, hidden_names, numeric, mistakes, off_limits=(),
+            forbidden_calls=None):
     points_at = _make_points_at(kinds)
     return Graded(
         name=name, points=points, reference=reference,
@@ -280,6 +281,7 @@ def _graded(name, points, reference, names, kinds, hidden_names, numeric, mistak
         mistakes=[Mistake(n, hint, fn, detect=_detector(fn, points_at)) for n, hint, fn in mistakes],
         points_at=points_at,
         off_limits=off_limits,
+        forbidden_calls=forbidden_calls or {},
     )
 
 
@@ -289,7 +291,7 @@ _SLIDES = "your rotation is the transpose of the active one (the slides' form): 
 SPEC = Spec(
     exercise="ex02",
     title="Symbolic transforms with sympy",
-    version="2",
+    version="3",
     functions=[
         _graded("rotate_about_sym", 2, "kinelib.rotate_about", ("p_x", "p_y", "theta"),
                 ("offset", "offset", "angle"), ("a", "b", "phi"), _rotate_about_at,
@@ -313,7 +315,12 @@ SPEC = Spec(
                   "translation: only the rotation block is orthonormal", dh_inverse_transposed),
                  ("translation not rotated", "the inverse translation is −Rᵀ·t, not −t",
                   dh_inverse_translation_negated)],
-                off_limits=("kinelib.dh_matrix",)),
+                off_limits=("kinelib.dh_matrix",),
+                forbidden_calls={"inv": "Matrix.inv works but teaches nothing: use the structure of a rigid "
+                                        "transform, [[Rᵀ, −Rᵀ·t], [0, 1]]",
+                                 "inverse_ADJ": "a general inverse; use [[Rᵀ, −Rᵀ·t], [0, 1]]",
+                                 "inverse_LU": "a general inverse; use [[Rᵀ, −Rᵀ·t], [0, 1]]",
+                                 "inverse_GE": "a general inverse; use [[Rᵀ, −Rᵀ·t], [0, 1]]"}),
         _graded("fk_2link_sym", 2, "kinelib.robots.planar_arm", ("theta0", "theta1", "L1", "L2"),
                 ("angle", "angle", "length", "length"), ("a0", "a1", "l1", "l2"), _fk_at,
                 [("second angle absolute", "θ1 is measured from the first link: the second link points "

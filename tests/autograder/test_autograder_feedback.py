@@ -51,3 +51,26 @@ def test_stubs_say_not_implemented_and_a_batch_ends_with_a_summary(tmp_path):
     assert reports[0]["score"] == 0 and reports[1]["score"] == reports[1]["max_score"]
     assert all("not implemented yet" in t["output"] for t in reports[0]["tests"])
     assert "2 submissions: mean 50% of the points, lowest 0%, highest 100%; 1 with full marks" in stdout
+
+
+def test_a_general_inverse_where_the_task_rules_it_out_gets_no_credit(tmp_path):
+    """ex01 asks for the rigid inverse: np.linalg.inv gives the right numbers but no credit,
+    also when hidden in a helper of the submission's own."""
+    direct = "\n\ndef invert_transform(T):\n    return np.linalg.inv(np.asarray(T, float))\n"
+    hidden = ("\n\ndef _undo(M):\n    from numpy.linalg import inv\n    return inv(M)\n\n"
+              "def invert_transform(T):\n    return _undo(np.asarray(T, float))\n")
+    reports, _ = _grade(tmp_path, solution_source("ex01") + direct, solution_source("ex01") + hidden,
+                        solution_source("ex01"))
+    for report in reports[:2]:
+        t = {t["name"]: t for t in report["tests"]}["invert_transform"]
+        assert t["score"] == 0 and "calls inv, which this part rules out" in t["output"]
+        assert report["score"] == report["max_score"] - 2
+    assert reports[2]["score"] == reports[2]["max_score"]
+
+
+def test_a_students_own_function_named_like_a_forbidden_call_is_fine(tmp_path):
+    own = ("\n\ndef inv(T):\n    T = np.asarray(T, float)\n    R, t = T[:3, :3], T[:3, 3]\n"
+           "    out = np.eye(4)\n    out[:3, :3] = R.T\n    out[:3, 3] = -R.T @ t\n    return out\n\n"
+           "def invert_transform(T):\n    return inv(T)\n")
+    (report,), _ = _grade(tmp_path, solution_source("ex01") + own)
+    assert report["score"] == report["max_score"]
