@@ -11,7 +11,7 @@ from __future__ import annotations
 import inspect
 
 from . import specs
-from .runner import grade_functions_in_process
+from .runner import _refuse_forbidden_calls, grade_functions_in_process
 
 __all__ = ["check"]
 
@@ -24,6 +24,18 @@ def _caller_globals(depth: int) -> dict:
         return frame.f_globals if frame is not None else {}
     finally:
         del frame
+
+
+def _own_sources(scope: dict, chosen: dict) -> list:
+    """The notebook's own functions as source "cells", for the rules the grader reads from the source."""
+    cells = []
+    for fn in {id(f): f for f in [*chosen.values(), *scope.values()]}.values():
+        if inspect.isfunction(fn) and fn.__module__ in ("__main__", None):
+            try:
+                cells.append({"source": inspect.getsource(fn)})
+            except (OSError, TypeError):
+                pass
+    return cells
 
 
 def check(exercise: str, *functions, verbose: bool = True, _depth: int = 1) -> dict:
@@ -70,6 +82,8 @@ def check(exercise: str, *functions, verbose: bool = True, _depth: int = 1) -> d
         if verbose and not chosen:
             print(f"{exercise}: none of {', '.join(graded)} is defined yet")
     results = grade_functions_in_process(spec, chosen, public_only=True)
+    _refuse_forbidden_calls(spec, [r for r in results.values() if r is not None],
+                            _own_sources(_caller_globals(_depth), chosen))
     if verbose:
         for name in graded:
             if name not in results:
