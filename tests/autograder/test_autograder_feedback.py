@@ -74,3 +74,13 @@ def test_a_students_own_function_named_like_a_forbidden_call_is_fine(tmp_path):
            "def invert_transform(T):\n    return inv(T)\n")
     (report,), _ = _grade(tmp_path, solution_source("ex01") + own)
     assert report["score"] == report["max_score"]
+
+
+def test_the_self_check_applies_the_same_rule(tmp_path):
+    script = tmp_path / "notebook_like.py"
+    script.write_text("import numpy as np\nfrom autograder import check\n\n"
+                      "def invert_transform(T):\n    return np.linalg.inv(np.asarray(T, float))\n\n"
+                      "check('ex01', invert_transform)\n")
+    proc = subprocess.run([sys.executable, str(script)], cwd=REPO, capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    assert "invert_transform: no credit: your invert_transform calls inv" in proc.stdout
