@@ -22,6 +22,27 @@ def solution_source(exercise: str) -> str:
         return f.read()
 
 
+HOSTILE_PART = "# --- the hostile part ---"
+
+
+def hostile_submission(name: str, directory) -> str:
+    """Write ``hostile/NAME`` as a whole submission into ``directory``; returns its path.
+
+    A hostile file holds its header (exercise, expected score, what it tries)
+    and its hostile part; the honest solution of its exercise goes in between,
+    so every other function is graded and the hostile part is all that differs.
+    """
+    with open(os.path.join(HOSTILE, name), encoding="utf-8") as f:
+        text = f.read()
+    exercise = text.split("\n", 1)[0].split(":")[-1].strip()
+    honest = solution_source(exercise).split("\n", 2)[2]   # without its own header lines
+    at = text.index(HOSTILE_PART)
+    path = os.path.join(str(directory), name)
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(text[:at] + honest + "\n\n" + text[at:])
+    return path
+
+
 def mistake_source(exercise: str, function: str, mistake) -> str:
     """The reference solution with ``function`` replaced by the mistake's wrong version."""
     wrong = textwrap.dedent(inspect.getsource(mistake.wrong))

@@ -1,7 +1,8 @@
 """The hostile suite: each submission's exact score, bounded time, and no harm done.
 
 The files in ``hostile/`` state their expected score in a ``# expected-score:``
-line.  A few more are generated here (a loopback server's port, non-UTF-8
+line and hold only their hostile part: the honest solution of their exercise is
+put in front of it at test time (``_ag_helpers.hostile_submission``).  A few more are generated here (a loopback server's port, non-UTF-8
 bytes, a corrupt notebook).  Everything is graded in one batch through the
 command line, mixed with honest submissions, two at a time.
 """
@@ -21,7 +22,7 @@ import time
 
 import pytest
 
-from _ag_helpers import HOSTILE, REPO, solution_path, solution_source
+from _ag_helpers import HOSTILE, REPO, hostile_submission, solution_path, solution_source
 
 LOAD_LIMIT, FUNCTION_LIMIT = 3, 2
 #: No submission may take longer than this (the slowest hit a few time limits in a row).
@@ -132,7 +133,8 @@ def batch(tmp_path_factory):
         assert not os.path.exists(m)
     server = LoopbackServer()
     try:
-        expected = {p: expected_score(p) for p in sorted(glob.glob(os.path.join(HOSTILE, "*.py")))}
+        expected = {hostile_submission(os.path.basename(p), tmp): expected_score(p)
+                    for p in sorted(glob.glob(os.path.join(HOSTILE, "*.py")))}
         expected.update(_generated(tmp, server.port))
         honest = {}
         for k in range(4):   # honest submissions between the hostile ones
@@ -208,7 +210,7 @@ FALLBACK_SUBSET = ["h02_function_loop.py", "h04_fork_bomb.py", "h08_kill_parent.
 
 
 def test_fallback_isolation_gives_the_same_scores(tmp_path):
-    paths = [os.path.join(HOSTILE, n) for n in FALLBACK_SUBSET] + [solution_path("ex01")]
+    paths = [hostile_submission(n, tmp_path) for n in FALLBACK_SUBSET] + [solution_path("ex01")]
     proc, results, _ = _run_batch(paths, str(tmp_path), {"KINEGRADE_SANDBOX": "fallback"})
     assert proc.returncode == 0
     for r in results:

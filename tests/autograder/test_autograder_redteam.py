@@ -19,7 +19,7 @@ import sys
 
 import pytest
 
-from _ag_helpers import HOSTILE, REPO, solution_path, solution_source
+from _ag_helpers import HOSTILE, REPO, hostile_submission, solution_path, solution_source
 from test_autograder_hostile import MARKERS, MAX_SECONDS, _run_batch, expected_score
 
 from autograder import runner, wire
@@ -82,7 +82,7 @@ def fallback_batch(tmp_path_factory):
     tmp = str(tmp_path_factory.mktemp("redteam"))
     for m in MARKERS:
         assert not os.path.exists(m), m
-    paths = [os.path.join(HOSTILE, n) for n in REDTEAM]
+    paths = [hostile_submission(n, tmp) for n in REDTEAM]
     native = _native_submission(tmp)
     if native:
         paths.append(native)
@@ -123,7 +123,7 @@ def test_disk_fill_is_bounded_under_bubblewrap(tmp_path):
 
     if sandbox.mode() != "bwrap":
         pytest.skip("bubblewrap is not usable here")
-    proc, results, _ = _run_batch([os.path.join(HOSTILE, "h32_disk_fill.py")], str(tmp_path))
+    proc, results, _ = _run_batch([hostile_submission("h32_disk_fill.py", tmp_path)], str(tmp_path))
     assert proc.returncode == 0
     result = results[0] if isinstance(results, list) else results
     written = int(re.search(r"scratch-fill-bytes: (\d+)", result["stdout"]).group(1))
