@@ -282,6 +282,10 @@ class KinematicTree:
 
     @staticmethod
     def _check_value(joint, value):
+        if type(value) in (float, int) and joint.kind in ("revolute", "prismatic"):  # the common case, fast
+            if not math.isfinite(value):
+                raise ValueError(f"the value of joint {joint.name!r} must be finite, got {value!r}")
+            return float(value), None
         try:
             arr = as_float_array(value)
         except (TypeError, ValueError):
@@ -306,6 +310,8 @@ class KinematicTree:
         if joint.limits is None or policy == "ignore":
             return value
         lo, hi = joint.limits
+        if type(value) is float and lo <= value <= hi:  # the common case, fast
+            return value
         outside = (np.asarray(value) < lo) | (np.asarray(value) > hi)
         if not np.any(outside):
             return value
@@ -377,12 +383,7 @@ class KinematicTree:
         joints = [self._joints[name] for name in path[: path.index(ancestor)][::-1]]
         if n is not None:
             return _down_batch(joints, values, n)
-        T = np.eye(4)
-        for joint in joints:
-            T = T @ joint.placement
-            if joint.movable:
-                _move(T, joint, values[joint.name])
-        return T
+        return _down_batch(joints, values, 1)[0] + 0.0  # + 0.0: no "-0." in what students print
 
     def _symbolic(self, from_frame, to_frame, c, values):
         import sympy
@@ -468,20 +469,3 @@ def move_columns(C, joint, value):
         M = _motion(joint, (v[:, 0], v[:, 1], v[:, 2]))
         C = np.einsum("mjk,jrm->krm", M, C)
     return C
-
-
-def _move(T, joint, value):
-    """``T ← T · motion(value)`` in place, without forming the motion matrix."""
-    if joint.kind == "revolute":
-        angle = value + joint.q_offset
-        c, s = np.cos(angle), np.sin(angle)
-        if np.ndim(c):
-            c, s = c[:, None], s[:, None]
-        x, y = T[..., :, 0].copy(), T[..., :, 1].copy()
-        T[..., :, 0] = c * x + s * y
-        T[..., :, 1] = c * y - s * x
-    elif joint.kind == "prismatic":
-        dz = value + joint.q_offset
-        T[..., :, 3] += (dz[:, None] if np.ndim(dz) else dz) * T[..., :, 2]
-    else:
-        T[...] = T @ _motion(joint, np.asarray(value, dtype=float))
