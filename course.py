@@ -78,6 +78,24 @@ def setup():
     ensure_bwrap()
 
 
+# kinegrade's options that take a value (the next word is that value, not a submission)
+_VALUED = {"--exercise", "--json", "--gradescope", "--csv", "--html", "--jobs", "--seed", "--time-limit",
+           "--load-time-limit", "--cache-dir"}
+
+
+def _has_path(args) -> bool:
+    """True when ``args`` name a submission (a word that is neither an option nor an option's value)."""
+    skip = False
+    for a in args:
+        if skip:
+            skip = False
+        elif a.startswith("-"):
+            skip = a in _VALUED
+        else:
+            return True
+    return False
+
+
 def main(argv):
     command = argv[0] if argv else "help"
     if command in ("help", "-h", "--help"):
@@ -99,7 +117,8 @@ def main(argv):
     if command == "grade":
         # paths (submissions, --csv/--json/--html files) are the caller's, relative to where they stand
         bundled = sorted(str(p) for p in (ROOT / "submissions").glob("*.*"))
-        return run([PY, "-m", "autograder", *(argv[1:] or bundled)], cwd=os.getcwd())
+        args = argv[1:]
+        return run([PY, "-m", "autograder", *args, *([] if _has_path(args) else bundled)], cwd=os.getcwd())
     if command == "test":
         status = 0
         for args in TEST_RUNS:

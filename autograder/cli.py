@@ -90,13 +90,19 @@ def _code_fingerprint() -> str:
     return h.hexdigest()[:16]
 
 
-def _journal_key(path, exercise, seed, limits) -> str:
+def _journal_key(path, exercise, seed, limits, mode) -> str:
     with open(path, "rb") as f:
         digest = hashlib.sha256(f.read()).hexdigest()
     spec = specs.load(exercise)
     parts = [digest, exercise, str(seed), spec.version, _code_fingerprint(),
-             f"{limits.load_seconds}/{limits.function_seconds}"]
+             f"{limits.load_seconds}/{limits.function_seconds}", mode]
     return hashlib.sha256("|".join(parts).encode()).hexdigest()[:32]
+
+
+def _grader_trouble(rep) -> bool:
+    """True when part of the report is the grader's failure, not the submission's (rerun it next time)."""
+    texts = [*rep.notes, *(t.output for t in rep.tests)]
+    return any("the grader could not" in text for text in texts)
 
 
 def _journal_read(cache_dir, key):
@@ -154,11 +160,11 @@ def _grade_all(plan, args, limits) -> list:
 
     def one(k):
         path, exercise = plan[k]
-        key = None if args.no_cache else _journal_key(path, exercise, args.seed, limits)
+        key = None if args.no_cache else _journal_key(path, exercise, args.seed, limits, mode)
         rep = _journal_read(args.cache_dir, key) if key else None
         if rep is None:
             rep = grade(path, exercise=exercise, seed=args.seed, limits=limits, mode=mode)
-            if key:
+            if key and not _grader_trouble(rep):  # the grader's own failure is not a grade to keep
                 _journal_write(args.cache_dir, key, rep)
         rep.path = path
         return k, rep

@@ -68,6 +68,29 @@ def check_scalar_or_batch(name: str, value):
     return arr if arr.ndim == 1 else float(arr)
 
 
+def exact(x):
+    """A number as sympy would want it: a rational multiple of π stays exact, anything else an exact decimal.
+
+    ``math.pi / 2`` becomes ``pi/2``, ``618.774`` becomes ``309387/500`` and
+    ``cos(0.5)`` stays a float; never an invented radical (``nsimplify`` with a
+    tolerance finds those).
+    """
+    import math
+
+    import sympy
+
+    if is_symbolic(x):  # an expression: make its floats exact (1.0*cos(q) -> cos(q))
+        return x.xreplace({f: exact(float(f)) for f in x.atoms(sympy.Float)}) if hasattr(x, "atoms") else x
+    x = float(x)
+    k = sympy.Rational(x / math.pi).limit_denominator(360)
+    if k != 0 and abs(float(k) * math.pi - x) < 1e-12:
+        return k * sympy.pi
+    text = repr(x)
+    if len(text.replace("-", "").replace(".", "")) <= 9:  # a measured length such as 618.774
+        return sympy.Rational(text)
+    return sympy.Float(x, 15)  # cos(0.5) and the like: a float it is
+
+
 def trig(theta):
     """``(cos θ, sin θ)`` with sympy's functions for symbols, numpy's otherwise."""
     if is_symbolic(theta):

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._backend import build, check_scalar_or_batch, matmul, trig
+from ._backend import build, check_scalar_or_batch, exact, is_symbolic, matmul, trig
 from .transforms import rot_z
 
 __all__ = ["dh_matrix", "chain_fk"]
@@ -73,9 +73,12 @@ def chain_fk(dh_rows, q):
         raise ValueError(f"chain_fk needs one joint value per DH row: {len(dh_rows)} rows, {len(q)} values")
     if not dh_rows:
         return np.eye(4)
+    symbolic = is_symbolic(*q, *[v for row in dh_rows for v in row])
     factors = []
     for i, (row, qi) in enumerate(zip(dh_rows, q)):
         if len(row) != 4:
             raise ValueError(f"DH row {i} must be (d, theta, r, alpha), got {len(row)} numbers")
+        if symbolic:  # exact numbers beside the symbols: 66*cos(q), not 66.0*cos(q)
+            row, qi = [exact(v) for v in row], exact(qi)
         factors += [dh_matrix(*row), rot_z(qi)]
     return matmul(*factors)

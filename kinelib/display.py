@@ -72,7 +72,8 @@ def format_tree(tree, q=None, frame=None, limits="raise"):
     frame : str, optional
         Also print this frame's pose in the base frame.
     """
-    values, _ = tree.resolve(q, limits)
+    values, n = tree.resolve(q, limits)
+    _one_configuration(n, "show_tree")
     rows = []
 
     def walk(name, prefix, last, depth):
@@ -97,6 +98,11 @@ def format_tree(tree, q=None, frame=None, limits="raise"):
     if frame is not None:
         lines += ["", format_pose(tree.to_base(frame, q, limits), f"{frame} in {tree.root}")]
     return "\n".join(lines)
+
+
+def _one_configuration(n, what):
+    if n is not None:
+        raise ValueError(f"{what} shows one configuration: give numbers as joint values, not arrays")
 
 
 def show_tree(tree, q=None, frame=None, limits="raise"):
@@ -139,6 +145,7 @@ def draw_tree(tree, q=None, ax=None, frames=None, axis_length=None, labels=True,
     -------
     The Axes.
     """
+    _one_configuration(tree.resolve(q, limits)[1], "draw_tree")
     ax = _axes3d(ax)
     poses = {name: tree.to_base(name, q, limits) for name in tree.frames}
     origins = np.array([poses[n][:3, 3] for n in tree.frames])
@@ -189,6 +196,7 @@ def draw_planar(arm, q=None, ax=None, tip=None, color="C0", label=None, target=N
 
     if ax is None:
         _, ax = plt.subplots(figsize=(5, 5))
+    _one_configuration(arm.resolve(q, limits)[1], "draw_planar")
     tip = tip or arm.frames[-1]
     chain = arm.path_to_root(tip)[::-1]
     pts = np.array([arm.position(name, q, limits=limits)[:2] for name in chain])

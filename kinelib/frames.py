@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._backend import is_symbolic
+from ._backend import exact, is_symbolic
 from .transforms import invert_transform
 
 __all__ = ["ancestors", "common_ancestor", "frame_to_frame"]
@@ -51,11 +51,24 @@ def _product(A, B):
     return A @ B
 
 
-def _to_ancestor(parent, to_parent, frame, ancestor):
-    T = np.eye(4)
+def _to_ancestor(parent, to_parent, frame, ancestor, symbolic=False):
+    if symbolic:  # all factors sympy, numbers exact: no 1.0*cos(q)
+        import sympy
+
+        T = sympy.eye(4)
+    else:
+        T = np.eye(4)
     while frame != ancestor:
+        if frame not in to_parent:
+            raise KeyError(f"to_parent has no matrix for frame {frame!r} (into its parent {parent[frame]!r})")
         M = to_parent[frame]
-        T = _product(M if is_symbolic(M) else np.asarray(M, dtype=float), T)
+        if symbolic:
+            import sympy
+
+            M = sympy.Matrix(M).applyfunc(exact)
+        else:
+            M = np.asarray(M, dtype=float)
+        T = _product(M, T)
         frame = parent[frame]
     return T
 
@@ -85,6 +98,7 @@ def frame_to_frame(parent, to_parent, i, j):
     array([ 1., -2.,  0.,  1.])
     """
     c = common_ancestor(parent, i, j)
-    T_ic = _to_ancestor(parent, to_parent, i, c)
-    T_jc = _to_ancestor(parent, to_parent, j, c)
+    symbolic = any(is_symbolic(M) for M in to_parent.values())
+    T_ic = _to_ancestor(parent, to_parent, i, c, symbolic)
+    T_jc = _to_ancestor(parent, to_parent, j, c, symbolic)
     return _product(invert_transform(T_jc, check=False), T_ic)

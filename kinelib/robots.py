@@ -184,8 +184,8 @@ def planar_arm(lengths, limits=None, name=None) -> KinematicTree:
     try:
         lengths = [float(L) for L in lengths]
     except TypeError:
-        raise TypeError(f"planar_arm needs numeric link lengths, got {list(lengths)}; for symbolic "
-                        "lengths multiply rot_z and translate yourself (lecture 2)") from None
+        raise TypeError(f"planar_arm needs a list of numeric link lengths, got {lengths!r}; for symbolic "
+                        "lengths use kinelib.chain_fk (lecture 2)") from None
     if not lengths or any(L <= 0 for L in lengths):
         raise ValueError(f"a planar arm needs one or more positive link lengths, got {lengths}")
     if limits is not None and len(limits) != len(lengths):

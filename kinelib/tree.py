@@ -50,7 +50,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._backend import as_float_array, is_symbolic
+from ._backend import as_float_array, exact, is_symbolic
 from .dh import dh_matrix
 from .transforms import invert_transform, rot_z, translate
 
@@ -107,6 +107,16 @@ class Joint:
     def settable(self) -> bool:
         """True for joints whose value the caller sets (movable, not following another)."""
         return self.movable and self.follows is None
+
+
+def _caller_stacklevel() -> int:
+    """The ``stacklevel`` that makes a warning point at the first caller outside kinelib."""
+    import sys
+
+    frame, level = sys._getframe(1), 1
+    while frame is not None and frame.f_globals.get("__name__", "").split(".")[0] == "kinelib":
+        frame, level = frame.f_back, level + 1
+    return level
 
 
 def _suggest(name, choices):
@@ -167,8 +177,10 @@ class KinematicTree:
             leader = self._joints.get(follows)
             if leader is None or not leader.settable:
                 raise ValueError(f"{name!r} can only follow an existing settable joint, not {follows!r}")
-            if kind not in ("revolute", "prismatic"):
-                raise ValueError(f"a following joint must be revolute or prismatic ({name!r})")
+            if kind not in ("revolute", "prismatic") or leader.kind not in ("revolute", "prismatic"):
+                raise ValueError(f"a following joint and its leader must be revolute or prismatic ({name!r})")
+            if limits is not None:
+                raise ValueError(f"{name!r} follows {follows!r}: its limits come from its leader's")
         joint = Joint(name, parent, kind, float(d), float(theta), float(r), float(alpha),
                       float(q_offset), limits, follows, float(gain), description)
         self._joints[name] = joint
@@ -321,12 +333,17 @@ class KinematicTree:
             hint = ""
             if joint.kind == "revolute":
                 where += f" rad = [{math.degrees(lo):.4g}°, {math.degrees(hi):.4g}°]"
-                if lo <= math.radians(bad) <= hi:
+                if abs(bad) > math.tau and lo <= math.radians(bad) <= hi:
                     hint = f"; {bad:g} looks like degrees: joint values are radians (np.radians({bad:g}))"
             raise ValueError(f"joint {joint.name!r} = {bad:.6g} is outside its limits {where}{hint} "
                              f"(pass limits='clamp' to clip, or 'ignore')")
-        warnings.warn(f"joint {joint.name!r} clamped to its limits [{lo:.6g}, {hi:.6g}]",
-                      JointLimitWarning, stacklevel=4)
+        count = int(np.count_nonzero(outside))
+        first = float(np.asarray(value)[outside].flat[0])
+        where = f"[{lo:.6g}, {hi:.6g}]" + (f" rad = [{math.degrees(lo):.4g}°, {math.degrees(hi):.4g}°]"
+                                           if joint.kind == "revolute" else "")
+        warnings.warn(f"joint {joint.name!r}: {count} of {np.size(value)} value(s) outside {where} "
+                      f"(first: {first:.6g}) clamped to the limits", JointLimitWarning,
+                      stacklevel=_caller_stacklevel())
         return np.clip(value, lo, hi) if np.ndim(value) else float(np.clip(value, lo, hi))
 
     # ------------------------------------------------------------ transforms
@@ -388,29 +405,31 @@ class KinematicTree:
     def _symbolic(self, from_frame, to_frame, c, values):
         import sympy
 
-        def exact(x):
-            return sympy.nsimplify(x, [sympy.pi], tolerance=1e-12)
-
         def down(frame):
             path = self.path_to_root(frame)
             T = sympy.eye(4)
             for name in path[: path.index(c)][::-1]:
                 joint = self._joints[name]
                 T = T * dh_matrix(*(exact(v) for v in (joint.d, joint.theta, joint.r, joint.alpha)))
-                if joint.movable:
-                    T = T * sympy.Matrix(_motion(joint, values[name]))
+                if joint.movable and is_symbolic(values[name]):
+                    T = T * sympy.Matrix(_motion(joint, values[name], exact(joint.q_offset)))
+                elif joint.movable:  # a number among symbols: its matrix, entry by entry
+                    T = T * sympy.Matrix(_motion(joint, values[name])).applyfunc(exact)
             return T
 
         T_from = down(from_frame)
         return T_from if to_frame == c else invert_transform(down(to_frame)) * T_from
 
 
-def _motion(joint, value):
+def _motion(joint, value, q_offset=None):
     """The joint's own motion as a matrix (the symbolic and planar paths use it)."""
+    q_offset = joint.q_offset if q_offset is None else q_offset
     if joint.kind == "revolute":
-        return rot_z(value + joint.q_offset)
+        return rot_z(value + q_offset)
     if joint.kind == "prismatic":
-        return translate(0, 0, value + joint.q_offset)
+        return translate(0, 0, value + q_offset)
+    if is_symbolic(value) and not isinstance(value, (tuple, list)):
+        raise TypeError(f"planar joint {joint.name!r} takes (x, y, heading), got {value!r}")
     x, y, h = value
     M = translate(x, y, 0) @ rot_z(h)
     return invert_transform(M, check=False) if joint.kind == "world" else M

@@ -672,3 +672,14 @@ def test_course_grade_takes_paths_relative_to_the_caller(tmp_path):
         stray.unlink()
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert (tmp_path / "grades.csv").exists()
+
+
+def test_course_grade_with_only_options_grades_the_bundled_submissions(tmp_path):
+    proc = subprocess.run([sys.executable, str(ROOT / "course.py"), "grade", "--quiet", "--no-cache",
+                           "--json", "r.json", "--seed", "3"], cwd=tmp_path, capture_output=True,
+                          text=True, timeout=120)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    reports = json.loads((tmp_path / "r.json").read_text())
+    bundled = sorted(p.name for p in (ROOT / "submissions").glob("*.*"))
+    assert sorted(Path(r["submission"]).name for r in reports) == bundled
+    assert all(r["seed"] == 3 for r in reports)

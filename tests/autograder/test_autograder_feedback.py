@@ -84,3 +84,13 @@ def test_the_self_check_applies_the_same_rule(tmp_path):
     proc = subprocess.run([sys.executable, str(script)], cwd=REPO, capture_output=True, text=True, timeout=60)
     assert proc.returncode == 0, proc.stderr
     assert "invert_transform: no credit: your invert_transform calls inv" in proc.stdout
+
+
+def test_the_graders_own_failures_are_not_kept_in_the_journal():
+    from types import SimpleNamespace
+
+    from autograder.cli import _grader_trouble
+
+    ok = SimpleNamespace(notes=["a cell failed: NameError"], tests=[SimpleNamespace(output="3/10 cases passed")])
+    trouble = SimpleNamespace(notes=["the grader could not read the submission's answers (OSError)"], tests=[])
+    assert not _grader_trouble(ok) and _grader_trouble(trouble)
