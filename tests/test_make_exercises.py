@@ -81,3 +81,29 @@ def test_stale_detects_edits_and_orphans(tmp_path):
 
 def test_repository_exercises_are_fresh():
     assert mx.stale() == [], "exercises/ is stale: run python3 tools/make_exercises.py"
+
+
+@pytest.mark.parametrize("src", ["x = 1\n# BEGIN SOLUTION:\ny = 2\n", "x = 1\n    #BEGIN  solution here\n"])
+def test_a_near_miss_marker_is_an_error_not_a_leak(src):
+    with pytest.raises(mx.MarkerError, match="exactly"):
+        mx.strip_code(src, "cell 0")
+
+
+def test_an_unpaired_markdown_marker_is_an_error_and_answers_lose_their_attachments():
+    leak = _nb({"cell_type": "markdown", "metadata": {}, "source": "Why?\n<!-- BEGIN SOLUTION -->\nBecause.\n"})
+    with pytest.raises(mx.MarkerError, match="incomplete"):
+        mx.make_exercise(leak)
+    pic = {"cell_type": "markdown", "metadata": {}, "attachments": {"a.png": {"image/png": "AAAA"}},
+           "source": "<!-- BEGIN SOLUTION -->\n![](attachment:a.png)\n<!-- END SOLUTION -->\n"}
+    assert "attachments" not in mx.make_exercise(_nb(pic))["cells"][0]
+
+
+def test_writing_removes_exercises_whose_solution_is_gone(tmp_path, monkeypatch):
+    (tmp_path / "solutions").mkdir()
+    (tmp_path / "exercises").mkdir()
+    (tmp_path / "solutions" / "01_x.ipynb").write_text(json.dumps(_nb(_code("x = 1\n"))))
+    (tmp_path / "exercises" / "02_gone.ipynb").write_text("{}")
+    monkeypatch.setattr(mx, "ROOT", tmp_path)
+    assert mx.main([]) == 0
+    assert sorted(p.name for p in (tmp_path / "exercises").iterdir()) == ["01_x.ipynb"]
+    assert mx.stale(tmp_path) == []

@@ -30,7 +30,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 BEGIN = re.compile(r"^(\s*)#+\s*BEGIN SOLUTION\s*$")
 END = re.compile(r"^\s*#+\s*END SOLUTION\s*$")
+NEAR_MISS = re.compile(r"(BEGIN|END)\s*SOLUTION", re.I)  # a marker that does not match exactly leaks
 MD_BLOCK = re.compile(r"<!--\s*BEGIN SOLUTION\s*-->.*?<!--\s*END SOLUTION\s*-->", re.S)
+MD_MARKER = re.compile(r"<!--\s*(BEGIN|END) SOLUTION\s*-->")
 STUB = 'raise NotImplementedError("your code here")'
 PICTURE_STUB = "# Your code here: draw your answer (this part is not graded).\n"
 
@@ -52,6 +54,9 @@ def strip_code(source: str, where: str) -> str:
             if not inside:
                 raise MarkerError(f"{where}, line {number}: END SOLUTION without BEGIN")
             inside = False
+        elif NEAR_MISS.search(line):
+            raise MarkerError(f"{where}, line {number}: write the marker exactly as '# BEGIN SOLUTION' "
+                              f"or '# END SOLUTION' on a line of its own, not {line.strip()!r}")
         elif not inside:
             out.append(line)
     if inside:
@@ -78,7 +83,12 @@ def make_exercise(solution: dict, name: str = "notebook") -> dict:
             if "solution" in tags:
                 cell["metadata"]["tags"] = [t for t in tags if t != "solution"]
         elif cell["cell_type"] == "markdown":
-            source = MD_BLOCK.sub("*Your answer here.*", source)
+            stripped = MD_BLOCK.sub("*Your answer here.*", source)
+            if MD_MARKER.search(stripped):
+                raise MarkerError(f"{where}: a <!-- BEGIN SOLUTION --> / <!-- END SOLUTION --> pair is incomplete")
+            if stripped != source:
+                cell.pop("attachments", None)  # a pasted picture may be the answer
+            source = stripped
         cell["source"] = source
         cell.get("metadata", {}).pop("execution", None)
     return nb
@@ -114,14 +124,19 @@ def main(argv=None) -> int:
     parser.add_argument("--check", action="store_true", help="only report stale exercise notebooks")
     args = parser.parse_args(argv)
     if args.check:
-        problems = stale()
+        problems = stale(ROOT)
         for p in problems:
             print(f"stale: {p}  (run python3 tools/make_exercises.py)")
         return 1 if problems else 0
-    for path, text in plan().items():
+    wanted = plan(ROOT)
+    for path, text in wanted.items():
         if not path.exists() or path.read_text(encoding="utf-8") != text:
             path.write_text(text, encoding="utf-8")
             print(f"wrote {path.relative_to(ROOT)}")
+    for orphan in sorted((ROOT / "exercises").glob("*.ipynb")):
+        if orphan not in wanted:  # its solution is gone (renamed or removed)
+            orphan.unlink()
+            print(f"removed {orphan.relative_to(ROOT)} (no solution notebook)")
     return 0
 
 
