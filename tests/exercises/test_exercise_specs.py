@@ -4,7 +4,7 @@
   does it (call with sympy symbols, substitute ``points_at`` into the result, compare in the grader):
   this checks the spec even where the sandbox cannot import sympy yet;
 - the trusted helpers of ex06 agree with kinelib.ik's solvers on the exercise's own cases;
-- the references of ex04 reproduce the checked poses of ``shared/reference/robots.md``;
+- the references of ex04 reproduce the checked poses of ``reference/robots.md``;
 - hidden cases are reproducible (same seed, same cases) and differ between seeds.
 """
 
