@@ -65,7 +65,12 @@ def ensure_bwrap():
 def setup():
     if not PY.exists():
         say(f"creating {VENV.name}/")
-        venv.EnvBuilder(with_pip=True).create(VENV)
+        try:
+            venv.EnvBuilder(with_pip=True).create(VENV)
+        except Exception as exc:  # Debian and Ubuntu ship venv's pip separately
+            shutil.rmtree(VENV, ignore_errors=True)
+            sys.exit(f"[course] could not create {VENV.name}/ ({exc}); on Debian or Ubuntu install "
+                     f"the python3-venv package first")
     digest = hashlib.sha256((ROOT / "pyproject.toml").read_bytes()).hexdigest()[:16]
     stamp = VENV / f".installed-{digest}"
     if not stamp.exists():

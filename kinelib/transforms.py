@@ -237,8 +237,16 @@ def invert_transform(T, check=True):
 def point(x, y, z):
     """The homogeneous point ``[x, y, z, 1]`` (an ``(N, 4)`` stack for ``(N,)`` coordinates).
 
+    A stack holds one point per *row*, so a transform moves it as ``pts @ T.T``
+    (the same as ``T @ v`` for every row ``v``).
+
     Examples
     --------
+    >>> import numpy as np
+    >>> pts = point(np.array([1.0, 2.0]), 0, 0)
+    >>> np.round(pts @ rot_z(np.pi / 2).T, 12) + 0.0
+    array([[0., 1., 0., 1.],
+           [0., 2., 0., 1.]])
     >>> point(1, 2, 3)
     array([1., 2., 3., 1.])
     """

@@ -151,7 +151,20 @@ class KinematicTree:
                   q_offset=0.0, limits=None, follows=None, gain=1.0, description=""):
         """Add a frame (and the joint that places it) below ``parent``; returns the :class:`Joint`.
 
-        The first frame added is the root and has ``parent=None``.
+        The first frame added is the root and has ``parent=None``.  ``d, theta,
+        r, alpha`` place the joint in the parent's link frame (mm, rad), then
+        the joint's value moves its own link frame (see the module docstring).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> pan_tilt = KinematicTree("pan/tilt")
+        >>> _ = pan_tilt.add_frame("base")
+        >>> _ = pan_tilt.add_frame("pan", "base", "revolute", d=100, limits=(-np.pi, np.pi))
+        >>> _ = pan_tilt.add_frame("tilt", "pan", "revolute", alpha=np.pi / 2)
+        >>> _ = pan_tilt.add_frame("camera", "tilt", r=20)
+        >>> np.round(pan_tilt.position("camera", {"pan": np.pi / 2}), 9) + 0.0
+        array([  0.,  20., 100.])
         """
         if not isinstance(name, str) or not name:
             raise ValueError(f"a frame name must be a non-empty string, got {name!r}")
