@@ -45,7 +45,7 @@ import numpy as np
 from ..tree import move_columns
 from .result import IKResult
 
-__all__ = ["jacobian", "solve", "chain_joints", "Chain"]
+__all__ = ["jacobian", "solve", "chain_joints", "Chain", "rotation_error"]
 
 METHODS = ("lm", "dls", "gd")
 
@@ -187,9 +187,9 @@ def chain_joints(tree, frame):
 
 def _q_matrix(chain, q, N):
     """A joint dict as an (N, n) array in the chain's order, plus the other joints' values."""
+    if q is not None and not isinstance(q, dict):
+        raise TypeError(f"joint values must be a dict {{joint_name: value}}, not {type(q).__name__}")
     q = {} if q is None else dict(q)
-    if not isinstance(q, dict):
-        raise TypeError("joint values must be a dict {joint_name: value}")
     chain.tree.resolve(q, limits="ignore")  # the tree's own clear errors for unknown joints, shapes
     out = np.zeros((N, len(chain.joints)))
     for i, name in enumerate(chain.joints):
@@ -232,10 +232,11 @@ def jacobian(tree, frame, q=None, joints=None):
     sizes = {np.size(v) for v in (q or {}).values() if np.ndim(v) == 1}
     if len(sizes) > 1:
         raise ValueError(f"joint value batches disagree in size: {sorted(sizes)}")
+    batched = bool(sizes)
     N = sizes.pop() if sizes else 1
     qm, held = _q_matrix(chain, q, N)
     _, J = chain.fk(qm, held)
-    return J if sizes or any(np.ndim(v) == 1 for v in (q or {}).values()) else J[0]
+    return J if batched else J[0]
 
 
 def rotation_error(R_target, R):
