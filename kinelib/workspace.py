@@ -60,6 +60,9 @@ def sample_configurations(tree, joints=None, n=1000, seed=None, grid=False):
         bounds.append((max(lo, -math.pi) if not math.isfinite(lo) else lo,
                        min(hi, math.pi) if not math.isfinite(hi) else hi))
     if grid:
+        if n ** len(bounds) > 10**7:
+            raise ValueError(f"a grid of {n} values for each of {len(bounds)} joints is {n}^{len(bounds)} "
+                             f"configurations; pass fewer joints or a smaller n (at most 10^7 in all)")
         axes = [np.linspace(lo, hi, n) for lo, hi in bounds]
         mesh = np.meshgrid(*axes, indexing="ij")
         return {name: m.ravel() for name, m in zip(joints, mesh)}

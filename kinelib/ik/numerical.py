@@ -240,7 +240,18 @@ def jacobian(tree, frame, q=None, joints=None):
 
 
 def rotation_error(R_target, R):
-    """Axis-angle vector ω with ``exp(ω) · R = R_target`` (root frame), for stacks (N, 3, 3)."""
+    """Axis-angle vector ω with ``exp(ω) · R = R_target`` (root frame): (3,) for (3, 3), (N, 3) for stacks.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from kinelib import rot_z
+    >>> np.round(rotation_error(rot_z(0.5)[:3, :3], np.eye(3)), 12) + 0.0
+    array([0. , 0. , 0.5])
+    """
+    R_target, R = np.asarray(R_target, dtype=float), np.asarray(R, dtype=float)
+    if R_target.ndim == 2 and R.ndim == 2:
+        return rotation_error(R_target[None], R[None])[0]
     E = R_target @ np.swapaxes(R, -1, -2)
     cos = np.clip((np.trace(E, axis1=-2, axis2=-1) - 1) / 2, -1.0, 1.0)
     angle = np.arccos(cos)

@@ -215,3 +215,13 @@ def test_default_start_with_every_method(robot, method):
     targets = robot.position("GripperFrame", random_q(robot, ARM, 30, rng))
     r = ik.solve(robot, "GripperFrame", targets, method=method, restarts=5)
     assert r.success.mean() >= 0.9 and inside(robot, {j: r.q[j] for j in ARM})
+
+
+def test_rotation_error_of_one_pair_is_one_vector_and_inverts_a_rotation():
+    from kinelib import rot_x, rot_z
+
+    R0 = rot_x(0.3)[:3, :3]
+    R1 = (rot_z(0.4) @ rot_x(0.3))[:3, :3]   # R1 = exp(0.4 ẑ) R0
+    omega = ik.rotation_error(R1, R0)
+    assert omega.shape == (3,) and np.allclose(omega, [0, 0, 0.4])
+    assert np.allclose(ik.rotation_error(R1[None], R0[None])[0], omega)

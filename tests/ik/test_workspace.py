@@ -3,6 +3,7 @@
 import math
 
 import numpy as np
+import pytest
 
 from kinelib import ik, workspace
 from kinelib.robots import calliope, planar_arm
@@ -35,3 +36,10 @@ def test_lecture5_figure_data():
     x, y = ik.planar_fk([fig["theta0"], fig["theta1"]], [10, 10])
     assert np.allclose(x, fig["x"]) and np.allclose(y, fig["y"])
     assert fig["colors"].shape == (400, 3) and np.all((fig["colors"] >= 0) & (fig["colors"] <= 1))
+
+
+def test_a_grid_too_large_to_build_is_refused():
+    from kinelib.robots import calliope
+
+    with pytest.raises(ValueError, match=r"1000\^11 configurations"):
+        workspace.sample_configurations(calliope(), grid=True)
