@@ -376,6 +376,20 @@ def angles_close(a, b, tol: float = 1e-6) -> bool:
     return bool(np.all(np.abs(wrap_angle(np.asarray(a) - np.asarray(b))) < tol))
 
 
+def same_angles(expected, got: Value) -> bool:
+    """The same list of joint-angle solutions (angles modulo 2π, NaN equal to NaN): mistake matching."""
+    exp = np.asarray(expected, dtype=float)
+    arr = got.array
+    if arr is None or arr.size != exp.size:
+        return False
+    if arr.size == 0:
+        return True
+    arr = arr.reshape(exp.shape)
+    both_nan = np.isnan(arr) & np.isnan(exp)
+    diff = np.where(both_nan, 0.0, np.abs(wrap_angle(arr - exp)))
+    return bool(np.all(np.nan_to_num(diff, nan=1.0) < 1e-6))
+
+
 def symbolic_points(rng, symbols: Sequence[str], n: int = 5, low: float = -2.0, high: float = 2.0):
     """Random numeric points for checking a symbolic answer numerically.
 

@@ -18,8 +18,8 @@ import math
 
 import numpy as np
 
-from .base import (Graded, Mistake, Outcome, Spec, Value, angles_close, compare_allclose, short,
-                   wrap_angle)
+from .base import (Graded, Mistake, Outcome, Spec, Value, angles_close, compare_allclose, same_angles,
+                   short)
 
 # ----------------------------------------------------------------------------- trusted helpers
 
@@ -253,18 +253,6 @@ def judge_one_link(args, expected, got: Value) -> Outcome:
                           f"{math.degrees(expected):.4g}°")
 
 
-def same_solutions(expected, got: Value) -> bool:
-    """Same list of solutions (angles modulo 2π, NaN equal to NaN): mistake matching."""
-    exp = np.asarray(expected, dtype=float)
-    arr = got.array
-    if arr is None or arr.size != exp.size:
-        return False
-    if arr.size == 0:
-        return True
-    arr = arr.reshape(exp.shape)
-    both_nan = np.isnan(arr) & np.isnan(exp)
-    diff = np.where(both_nan, 0.0, np.abs(wrap_angle(arr - exp)))
-    return bool(np.all(np.nan_to_num(diff, nan=1.0) < 1e-6))
 
 
 # ----------------------------------------------------------------------------- known mistakes
@@ -474,7 +462,7 @@ SPEC = Spec(
             expected=lambda x, y, L1, L2: [tuple(map(float, s)) for s in _ik("two_link")(x, y, L1, L2)],
             generate=_two_link_cases,
             public=[(10.0, 7.0, 10.0, 7.0), (17.0, 0.0, 10.0, 7.0), (30.0, 0.0, 10.0, 7.0)],
-            compare=judge_two_link, same=same_solutions,
+            compare=judge_two_link, same=same_angles,
             mistakes=[Mistake("only one branch", _ONE_BRANCH, ik_2link_one_branch),
                       Mistake("elbow up first", _ORDER, ik_2link_up_first),
                       Mistake("atan instead of atan2", _ATAN, ik_2link_atan),
@@ -490,7 +478,7 @@ SPEC = Spec(
             expected=lambda x, y, L1, L2: tuple(map(float, _ik("two_link_closest")(x, y, L1, L2))),
             generate=_closest_cases,
             public=[(10.0, 7.0, 10.0, 7.0), (40.0, 0.0, 10.0, 7.0), (1.0, 1.0, 12.0, 5.0)],
-            compare=judge_closest, same=same_solutions,
+            compare=judge_closest, same=same_angles,
             mistakes=[Mistake("only the outer circle", "the closest point is on the outer circle only "
                               "when the target is too far; inside the inner hole (r < |L1 − L2|) it is "
                               "on the inner circle, with the elbow folded back",
@@ -504,7 +492,7 @@ SPEC = Spec(
             expected=lambda *a: [tuple(map(float, s)) for s in _ik("three_link")(*a)],
             generate=_three_link_cases,
             public=[(13.0, 7.0, 0.0, 10.0, 7.0, 3.0), (0.0, 20.0, np.pi / 2, 10.0, 7.0, 3.0)],
-            compare=judge_three_link, same=same_solutions,
+            compare=judge_three_link, same=same_angles,
             mistakes=[Mistake("wrist on the wrong side", "the wrist is at the target minus the tool: "
                               "(x − L3 cos φ, y − L3 sin φ)", ik_3link_wrist_plus),
                       Mistake("only one branch", _ONE_BRANCH, ik_3link_one_branch),

@@ -25,7 +25,8 @@ import math
 
 import numpy as np
 
-from .base import Graded, Mistake, Outcome, Spec, Value, angles_close, compare_allclose, short, wrap_angle
+from .base import (Graded, Mistake, Outcome, Spec, Value, angles_close, compare_allclose, same_angles, short,
+                   wrap_angle)
 
 SHOULDER_LIMITS = (math.asin(-13 / 66), math.asin(47 / 66))
 HEAD_LIMITS = (math.radians(-25.0), math.radians(44.5))
@@ -264,14 +265,6 @@ def judge_arm(args, expected, got: Value) -> Outcome:
     return Outcome(True)
 
 
-def same_solutions(expected, got: Value) -> bool:
-    exp = np.asarray(expected, dtype=float)
-    arr = got.array
-    if arr is None or arr.size != exp.size:
-        return False
-    if arr.size == 0:
-        return True
-    return bool(np.all(np.abs(wrap_angle(arr.reshape(exp.shape) - exp)) < 1e-6))
 
 
 # ----------------------------------------------------------------------------- known mistakes
@@ -501,7 +494,7 @@ SPEC = Spec(
             expected=expected_arm,
             generate=_arm_cases,
             public=[(523.685, 72.165, 50.98, -0.7), (300.0, -150.0, 60.0, -math.pi / 2), (900.0, 200.0, 100.0, 0.0)],
-            compare=judge_arm, same=same_solutions,
+            compare=judge_arm, same=same_angles,
             mistakes=[Mistake("only one branch", "return both elbow branches that are inside the limits, "
                               "elbow down (sin(elbow) ≥ 0) first", arm_one_branch),
                       Mistake("lateral offset ignored", "the gripper is 1.376 mm to the right of the arm "
