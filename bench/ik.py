@@ -1,23 +1,33 @@
-"""Benchmark of kinelib.ik (run by hand: ``python bench/ik.py [--n 2000] [--seed 0]``).
+"""Benchmark of kinelib.ik (run by hand: ``python bench/ik.py [--n 2000] [--single 500] [--seed 0]``).
 
 Targets: random reachable Calliope GripperFrame positions, made by forward
-kinematics from random joint values inside the limits.  Prints success
-rates, time per target and ratios against baselines measured in the same
-run:
+kinematics from random joint values inside the limits; success for every
+solver is measured the same way (:func:`check`: forward kinematics of the
+answer within 1e-5 mm of the target, every joint inside its limits).  Ratios
+are against baselines measured in the same run.
+
+Batched (many targets in one call):
 
 - kinelib batched, generic (the headline): ``solve(tree, "GripperFrame",
   targets)`` with no q0 and no analytic help: the default start (the
   nearest of a table of random configurations) and restarts, as for any tree;
 - kinelib batched, analytic seed: the analytic arm solver (``calliope_arm``,
   φ searched) as the initial guess, then the batched LM (``solve``);
-- kinelib per-target loop: ``solve`` called once per target (default start);
-- Robotics Toolbox (optional, ``pip install roboticstoolbox-python``):
-  ``ik_LM`` (C++) and ``ikine_LM`` (Python) with joint limits, on an ERobot
-  built from the same DH numbers (its FK is checked against kinelib's first);
 - ``two_link`` over 10⁶ targets.
 
-Timings are wall-clock best-of-``--repeat`` on this machine; ratios are what
-matter.
+One target per call (a student's loop, a slider, a control loop), on the
+same ``--single`` targets for both libraries, timings interleaved chunk by
+chunk (each chunk's best of ``--repeat`` rounds, see ``_timing.interleaved``):
+
+- kinelib ``solve(tree, "GripperFrame", p)`` (default start, restarts);
+- Robotics Toolbox (optional, ``pip install roboticstoolbox-python``):
+  ``ik_LM`` (C++) from q0 = 0 with joint limits and its own restarts, on an
+  ERobot built from the same DH numbers (its FK is checked against kinelib's
+  first); the goal is kinelib within 4x of it at the same success rate;
+- for comparison: RTB's Python ``ikine_LM``, and kinelib started from the
+  analytic solution (``calliope_arm`` then ``solve`` from it), on fewer targets.
+
+Timings are wall-clock on this machine; ratios are what matter.
 """
 
 from __future__ import annotations
@@ -28,7 +38,7 @@ from pathlib import Path
 
 import numpy as np
 
-from _timing import best_of  # noqa: E402  (bench/ is on sys.path when run as a script)
+from _timing import best_of, interleaved  # noqa: E402  (bench/ is on sys.path when run as a script)
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
@@ -37,6 +47,8 @@ from kinelib.robots import calliope  # noqa: E402
 
 ARM = ["ARM:base", "ARM:shoulder", "ARM:elbow", "ARM:wrist", "ARM:wristrot"]
 TOL = 1e-6  # mm
+CPP = "RTB ik_LM (C++), one call per target, joint limits"
+OURS = "kinelib solve(tree, frame, p), one call per target"
 
 
 def in_limits(tree, q):
@@ -69,53 +81,76 @@ def rtb_model(tree):
     return robot
 
 
-def bench_rtb(tree, qs, targets, repeat, n_python):
+RTB_OPTIONS = dict(mask=np.array([1, 1, 1, 0, 0, 0], dtype=float), joint_limits=True, tol=1e-12,
+                   ilimit=30, slimit=100)  # position only, with joint limits
+
+
+def rtb_robot(tree, qs):
+    """The RTB model, checked against kinelib's FK, or None (saying why) when it is not available."""
     try:
         robot = rtb_model(tree)
     except Exception as exc:  # noqa: BLE001 - optional extra: report why it is skipped
         print(f"  Robotics Toolbox not available ({type(exc).__name__}: {exc}); skipped")
         return None
-    qm = np.column_stack([qs[n] for n in ARM])
-    T_k = tree.transform("GripperFrame", "BaseFrame", {n: qs[n] for n in ARM})
-    T_r = np.array([robot.fkine(q).A for q in qm[:200]])
-    fk_err = np.abs(T_r - T_k[:200]).max()
+    qm = np.column_stack([qs[n] for n in ARM])[:200]
+    T_k = tree.transform("GripperFrame", "BaseFrame", {n: qm[:, i] for i, n in enumerate(ARM)})
+    fk_err = np.abs(np.array([robot.fkine(q).A for q in qm]) - T_k).max()
     print(f"  RTB FK vs kinelib on 200 configurations: max |ΔT| = {fk_err:.2e}")
     if fk_err > 1e-6:
         print("  RTB model disagrees with kinelib; skipped")
         return None
-    mask = np.array([1, 1, 1, 0, 0, 0], dtype=float)
+    return robot
+
+
+def as_poses(targets):
     poses = np.tile(np.eye(4), (len(targets), 1, 1))
     poses[:, :3, 3] = targets
+    return poses
+
+
+def rtb_cpp(robot, targets):
+    """``ik_LM`` once per target (C++), from q0 = 0: the joint values (N, 5)."""
     q0 = np.zeros(5)
-    out = {}
+    return np.array([robot.ik_LM(P, q0=q0, **RTB_OPTIONS)[0] for P in as_poses(targets)])
 
-    def run_cpp():
-        return [robot.ik_LM(P, q0=q0, mask=mask, joint_limits=True, tol=1e-12, ilimit=30, slimit=100)
-                for P in poses]
 
-    t_cpp, sols = best_of(repeat, run_cpp)
-    q_cpp = np.array([s[0] for s in sols])
-    ok, lim = check(tree, {n: q_cpp[:, i] for i, n in enumerate(ARM)}, targets)
-    out["ik_LM"] = (t_cpp / len(targets), ok.mean(), lim)
-    m = min(n_python, len(targets))
+def rtb_python(robot, targets):
+    """``ikine_LM`` once per target (Python), from q0 = 0: the joint values (N, 5)."""
+    o = RTB_OPTIONS
+    return np.array([robot.ikine_LM(P, q0=np.zeros(5), mask=o["mask"], joint_limits=True, tol=o["tol"], seed=0).q
+                     for P in as_poses(targets)])
 
-    def run_py():
-        return [robot.ikine_LM(P, q0=q0, mask=mask, joint_limits=True, tol=1e-12, seed=0) for P in poses[:m]]
 
-    t_py, sols = best_of(1, run_py)
-    q_py = np.array([s.q for s in sols])
-    ok, lim = check(tree, {n: q_py[:, i] for i, n in enumerate(ARM)}, targets[:m])
-    out["ikine_LM"] = (t_py / m, ok.mean(), lim)
-    return out
+def kinelib_single(tree, targets):
+    """``ik.solve`` once per target (default start): the joint values as a dict of arrays."""
+    rs = [ik.solve(tree, "GripperFrame", p, tol=TOL) for p in targets]
+    return {n: np.array([r.q[n] for r in rs]) for n in ARM}
+
+
+def kinelib_analytic_single(tree, targets):
+    """The analytic solution (``calliope_arm``, φ searched) as the start of ``ik.solve``, once per target."""
+    out = []
+    for p in targets:
+        seed = ik.calliope_arm(p)
+        out.append(ik.solve(tree, "GripperFrame", p, q0={n: seed.q[n] for n in ARM}, tol=TOL))
+    return {n: np.array([r.q[n] for r in out]) for n in ARM}
+
+
+def report(rows, base_name, title):
+    base = rows[base_name][0]
+    print(f"\n{title}")
+    print(f"{'solver':62s} {'success':>8s} {'limits':>7s} {'ms/target':>10s} {'ratio':>7s}")
+    for name, (sec, rate, lim) in rows.items():
+        print(f"{name:62s} {100 * rate:7.2f}% {'ok' if lim else 'BROKEN':>7s} {1e3 * sec:10.4f} {sec / base:7.2f}")
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--n", type=int, default=2000)
+    ap.add_argument("--n", type=int, default=2000, help="targets for the batched solves")
+    ap.add_argument("--single", type=int, default=500, help="targets solved one call each (both libraries)")
+    ap.add_argument("--few", type=int, default=100, help="targets for RTB's Python ikine_LM and the analytic start")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--repeat", type=int, default=3)
-    ap.add_argument("--loop", type=int, default=200, help="targets for the per-target loop")
-    ap.add_argument("--python-rtb", type=int, default=200, help="targets for RTB's Python ikine_LM")
     args = ap.parse_args(argv)
 
     tree = calliope()
@@ -123,42 +158,58 @@ def main(argv=None):
     qs = {n: rng.uniform(*tree[n].limits, args.n) for n in ARM}
     targets = tree.position("GripperFrame", qs)
     N = len(targets)
-    print(f"Calliope GripperFrame position IK: {N} random reachable targets (seed {args.seed})")
+    print(f"Calliope GripperFrame position IK: {N} random reachable targets (seed {args.seed}), "
+          f"numpy {np.__version__}")
+    robot = rtb_robot(tree, qs)
 
+    # ---- batched
     def analytic_seed():
         seed = ik.calliope_arm(targets)
         return ik.solve(tree, "GripperFrame", targets, q0={n: seed.q[n] for n in ARM}, tol=TOL)
 
-    generic_name, analytic_name = "kinelib batched, generic (default start)", "kinelib batched, analytic seed + LM"
+    def row(t, q, some):  # (time per target, success rate, limits kept)
+        ok, lim = check(tree, q, some)
+        return t / len(some), ok.mean(), lim
+
+    generic = "kinelib batched, generic (default start)"
     rows = {}
+
     t, r = best_of(args.repeat, lambda: ik.solve(tree, "GripperFrame", targets, tol=TOL))
-    ok, lim = check(tree, r.q, targets)
-    rows[generic_name] = (t / N, ok.mean(), lim)
-
+    rows[generic] = row(t, r.q, targets)
     t, r = best_of(args.repeat, analytic_seed)
-    ok, lim = check(tree, r.q, targets)
-    rows[analytic_name] = (t / N, ok.mean(), lim)
+    rows["kinelib batched, analytic seed + LM"] = row(t, r.q, targets)
+    if robot is not None:
+        t, q = best_of(1, lambda: rtb_cpp(robot, targets))
+        rows[CPP] = row(t, dict(zip(ARM, q.T)), targets)
+    report(rows, generic, f"batched, {N} targets (ratio: time per target / kinelib batched generic)")
+    if robot is not None:
+        print(f"  generic batched solve throughput / RTB ik_LM: {rows[CPP][0] / rows[generic][0]:.1f}x (goal >= 5x)")
 
-    m = min(args.loop, N)
-    t, rs = best_of(1, lambda: [ik.solve(tree, "GripperFrame", p, tol=TOL) for p in targets[:m]])
-    qloop = {n: np.array([x.q[n] for x in rs]) for n in ARM}
-    ok, lim = check(tree, qloop, targets[:m])
-    rows[f"kinelib per-target loop ({m} targets)"] = (t / m, ok.mean(), lim)
-
-    rtb = bench_rtb(tree, qs, targets, 1, args.python_rtb)
-    if rtb:
-        rows["RTB ik_LM (C++), joint limits"] = rtb["ik_LM"]
-        rows[f"RTB ikine_LM (Python), joint limits ({min(args.python_rtb, N)} targets)"] = rtb["ikine_LM"]
-
-    base = rows[generic_name][0]
-    print(f"\n{'solver':58s} {'success':>8s} {'limits':>7s} {'ms/target':>10s} {'x generic':>10s}")
-    for name, (sec, rate, lim) in rows.items():
-        print(f"{name:58s} {100 * rate:7.2f}% {'ok' if lim else 'BROKEN':>7s} {1e3 * sec:10.4f} {sec / base:10.1f}")
-    if rtb:
-        cpp = rtb["ik_LM"][0]
-        print(f"\ngeneric batched solve throughput / RTB ik_LM: {cpp / base:.1f}x "
-              f"(goal >= 5x), success {100 * rows[generic_name][1]:.2f}% within limits")
-        print(f"  (with the analytic seed: {cpp / rows[analytic_name][0]:.1f}x)")
+    # ---- one target per call
+    m, few = min(args.single, N), min(args.few, args.single, N)
+    some = targets[:m]
+    runs = {OURS: lambda part: kinelib_single(tree, part)}
+    if robot is not None:
+        runs[CPP] = lambda part: dict(zip(ARM, rtb_cpp(robot, part).T))
+    single = {}
+    for name, (t, parts) in interleaved(args.repeat, runs, some).items():
+        single[name] = row(t, {n: np.concatenate([q[n] for q in parts]) for n in ARM}, some)
+    t, q = best_of(1, lambda: kinelib_analytic_single(tree, targets[:few]))
+    single[f"kinelib analytic start (calliope_arm) + solve ({few} targets)"] = row(t, q, targets[:few])
+    if robot is None:
+        report(single, OURS, f"one target per call, {m} targets (ratio: time per target / kinelib)")
+    else:
+        python = f"RTB ikine_LM (Python), one call per target ({few} targets)"
+        t, q = best_of(1, lambda: rtb_python(robot, targets[:few]))
+        single[python] = row(t, dict(zip(ARM, q.T)), targets[:few])
+        report(single, CPP, f"one target per call, {m} targets (ratio: time per target / RTB ik_LM C++)")
+        ratio = single[OURS][0] / single[CPP][0]
+        same = single[OURS][1] >= single[CPP][1]
+        print(f"  kinelib one target / RTB ik_LM: {ratio:.2f}x the time (goal <= 4x: "
+              f"{'met' if ratio <= 4 and same else 'NOT met'}), success {100 * single[OURS][1]:.2f}% "
+              f"vs {100 * single[CPP][1]:.2f}%")
+        print(f"  for comparison, RTB's Python ikine_LM: {1e3 * single[python][0]:.3f} ms per call "
+              f"({single[python][0] / single[OURS][0]:.1f}x kinelib's time)")
 
     x = rng.uniform(-2, 2, 10**6)
     y = rng.uniform(-2, 2, 10**6)

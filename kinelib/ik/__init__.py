@@ -53,6 +53,11 @@ Robots (:mod:`kinelib.ik.robots`; lecture "Customized Kinematics Solvers",
     heading, base pose (through the centre of rotation) and lift angle putting
     the lift at an object; the closest possible when no exact solution exists.
 
+Angles (:mod:`kinelib.ik._angles`, also used by the autograder's specs)
+----------------------------------------------------------------------
+``wrap_angle(theta)``
+    angle(s) wrapped to (−π, π].
+
 Any tree (:mod:`kinelib.ik.numerical`; lecture "For the general case, must
 use gradient descent search")
 ---------------------------------------------------------------------
@@ -72,6 +77,7 @@ Examples
 (2, True)
 """
 
+from ._angles import wrap_angle
 from .numerical import Chain, chain_joints, jacobian, rotation_error, solve
 from .planar import one_link, planar_fk, three_link, three_link_free, two_link, two_link_closest
 from .result import IKResult
@@ -82,4 +88,5 @@ __all__ = [
     "IKResult", "planar_fk", "one_link", "two_link", "two_link_closest", "three_link", "three_link_free",
     "jacobian", "solve", "chain_joints", "Chain", "rotation_error",
     "calliope_look_at", "calliope_arm", "cozmo_lift_for_height", "cozmo_head_look_at", "cozmo_approach",
+    "wrap_angle",
 ]

@@ -1,13 +1,14 @@
-"""kinelib's one home for angle arithmetic: wrapping to (−π, π], fitting into joint limits.
+"""The course's one home for angle arithmetic: wrapping to (−π, π], fitting into joint limits.
 
-The analytic solvers and :func:`kinelib.ik.solve` use these (the autograder
-has its own ``wrap_angle`` in ``autograder/specs/base.py``, with the same
-(−π, π] convention).
+The analytic solvers, :func:`kinelib.ik.solve` and the autograder's specs
+(``autograder/specs/base.py``: ``wrap_angle``, ``angles_close``) all use
+:func:`wrap_angle`, public as ``kinelib.ik.wrap_angle``; ``wrap`` is its
+short name inside ``kinelib.ik``.
 
 Examples
 --------
 >>> import numpy as np
->>> float(wrap(3 * np.pi / 2)), float(wrap(-np.pi)) == float(np.pi)
+>>> float(wrap_angle(3 * np.pi / 2)), float(wrap_angle(-np.pi)) == float(np.pi)
 (-1.5707963267948966, True)
 """
 
@@ -21,14 +22,33 @@ TWO_PI = 2.0 * math.pi
 TOL = 1e-9  # radians: how far outside a limit round-off may put an exact answer
 
 
-def wrap(theta):
-    """Angle(s) wrapped to (−π, π]."""
+def wrap_angle(theta):
+    """Angle(s) wrapped to (−π, π]: ``θ − 2πk`` for the integer k that lands there.
+
+    Parameters
+    ----------
+    theta : float or array (radians)
+
+    Returns
+    -------
+    ndarray of theta's shape (0-d for a number); NaN stays NaN, ±inf gives NaN.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> np.round(wrap_angle([np.pi, -np.pi, 7.0, -7.0]), 6)
+    array([ 3.141593,  3.141593,  0.716815, -0.716815])
+    """
     theta = np.asarray(theta, dtype=float)
     # one subtraction or addition covers (−3π, 3π], where the solvers' angles live
     out = np.where(theta > np.pi, theta - TWO_PI, np.where(theta <= -np.pi, theta + TWO_PI, theta))
-    if np.any(np.abs(out) > np.pi):
-        out = np.pi - np.mod(np.pi - theta, TWO_PI)
+    if np.any(np.abs(out) > np.pi) or not np.all(np.isfinite(out)):  # farther out: the general formula
+        with np.errstate(invalid="ignore"):  # ±inf has no angle: NaN, quietly
+            out = np.pi - np.mod(np.pi - theta, TWO_PI)
     return out
+
+
+wrap = wrap_angle  # the short name the solvers of kinelib.ik use
 
 
 def fit(theta, limits):

@@ -24,6 +24,14 @@ next-nearest ones; with a ``q0`` it starts there and restarts at random.
 When a target cannot be reached the answer is the closest configuration
 found, with ``success=False``.
 
+One target (a student's loop, a slider, a control loop) runs the same rule
+written out for one configuration (:func:`_run_one`: Python numbers, small
+arrays, a 3x3 system solved by hand), because for one row a batch's
+bookkeeping costs more than its arithmetic; its restarts run one after
+another up to the first success (the answer a batch keeps, for fewer
+steps).  The chain and the table of default starts are worked out once per
+tree, frame and seed.
+
 Examples
 --------
 >>> import numpy as np
@@ -39,6 +47,7 @@ array([10., 10.,  0.])
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
@@ -48,6 +57,8 @@ from .result import IKResult
 __all__ = ["jacobian", "solve", "chain_joints", "Chain", "rotation_error"]
 
 METHODS = ("lm", "dls", "gd")
+# (z × r)ᵢ = zᵢ₊₁ rᵢ₊₂ − zᵢ₊₂ rᵢ₊₁, indices mod 3
+_NEXT, _LAST = np.array([1, 2, 0]), np.array([2, 0, 1])
 
 
 class Chain:
@@ -107,6 +118,77 @@ class Chain:
         self._gains = np.zeros((len(moving), len(joints)))
         for s, (j, col) in enumerate(moving):
             self._gains[s, col] += j.gain if j.follows else 1.0
+        self.reach = _reach(self.steps)
+        # unlimited revolute joints: solve() reports their angles in (−π, π]
+        self.free_turns = [i for i, (kind, lo, hi) in enumerate(zip(self.kinds, self.lower, self.upper))
+                           if kind == "revolute" and not (np.isfinite(lo) or np.isfinite(hi))]
+        self._one_configuration()
+        self._tables = {}  # default-start tables by seed and problem (see _SampleTable.cached)
+
+    def _one_configuration(self):
+        """What :meth:`at` needs: every motion on the route, its value ``a = drive · q + a₀`` and its factor.
+
+        The route's product is ``K₀ M₀(a₀) K₁ M₁(a₁) ··· Kₛ`` (:class:`kinelib.tree.Route`);
+        ``drive[k, i]`` is how much joint i moves motion k (1, a follower's gain, or 0).
+        Each factor is split once into constant parts, ``K · M(a) = X + cos(a)·Y + sin(a)·Z``:
+        a turn RotZ(a) mixes columns 0 and 1 of K (X keeps columns 2 and 3, Y
+        columns 0 and 1, Z holds ``K[:, 1], −K[:, 0]``); a slide TransZ(a) adds
+        ``a`` times K's z column to its origin (X = K, Y = 0, Z = that column).
+        """
+        motions = [j for j, _ in self.route.motions]
+        self._drive = np.zeros((len(motions), len(self.joints)))
+        for k, (j, leader) in enumerate(zip(motions, self.route.leaders)):
+            if leader in self.column:
+                self._drive[k, self.column[leader]] = j.gain if j.follows else 1.0
+        self._slides = np.array([j.kind == "prismatic" for j in motions])
+        self._sliding = bool(self._slides.any())
+        #: True when :meth:`at` applies: only turns and slides on the route (no planar joint held in q0)
+        self.one_ready = all(j.kind in ("revolute", "prismatic") for j in motions)
+        parts = np.zeros((len(motions), 4, 4, 3))  # [..., 0] = X, [..., 1] = Y, [..., 2] = Z
+        for k, (K, slide) in enumerate(zip(self.route.constants, self._slides)):
+            if slide:
+                parts[k, :, :, 0] = K
+                parts[k, :, 3, 2] = K[:, 2]
+            else:
+                parts[k, :, 2:, 0] = K[:, 2:]
+                parts[k, :, :2, 1] = K[:, :2]
+                parts[k, :, 0, 2], parts[k, :, 1, 2] = K[:, 1], -K[:, 0]
+        self._parts = parts.reshape(len(motions), 16, 3)
+        self._tail = self.route.constants[-1]
+
+    def motion_offsets(self, held):
+        """``a₀`` of every motion: its ``q_offset`` plus what the held (not solved) joints give it."""
+        out = []
+        for (j, _), leader in zip(self.route.motions, self.route.leaders):
+            given = 0.0 if leader in self.column else float(np.reshape(held.get(leader, 0.0), -1)[0])
+            out.append(j.q_offset + (j.gain if j.follows else 1.0) * given)
+        return np.array(out)
+
+    def at(self, q, offsets, rows):
+        """One configuration: the frame's pose (4, 4) and the first ``rows`` rows of its Jacobian (rows, n).
+
+        The same numbers as :meth:`fk` for one row (up to round-off), computed
+        the short way: the motion values ``a = drive · q + offsets``, every
+        factor ``K_k · M_k(a_k)`` at once (one small product with the parts of
+        :meth:`_one_configuration`), their running products (each motion's axis
+        z and origin o in the root frame), and the columns ``z × (p − o)``.
+        """
+        a = self._drive @ q + offsets
+        weights = np.ones((len(a), 3))  # (1, cos a, sin a) per motion; (1, ·, a) for a slide
+        np.cos(a, out=weights[:, 1])
+        np.sin(a, out=weights[:, 2])
+        if self._sliding:
+            weights[self._slides, 2] = a[self._slides]
+        F = (self._parts @ weights[:, :, None]).reshape(-1, 4, 4)
+        for k in range(1, len(F)):
+            F[k] = F[k - 1] @ F[k]  # now the pose of motion k's link frame
+        T = F[-1] @ self._tail
+        z, r = F[:, :3, 2], T[:3, 3] - F[:, :3, 3]  # each motion's axis, and the tip seen from its origin
+        linear = z[:, _NEXT] * r[:, _LAST] - z[:, _LAST] * r[:, _NEXT]  # z × r
+        if self._sliding:
+            linear[self._slides] = z[self._slides]
+        columns = linear if rows == 3 else np.hstack([linear, z * ~self._slides[:, None]])
+        return T, (self._drive.T @ columns).T
 
     def fk(self, q, held=None, with_jacobian=True):
         """Pose of the frame in the root frame, and its geometric Jacobian.
@@ -163,9 +245,24 @@ class Chain:
         return np.ascontiguousarray(J.transpose(2, 1, 0))
 
 
+def _chain(tree, frame, joints=None):
+    """``Chain(tree, frame, joints)``, worked out once per tree (solve is called in loops).
+
+    The chains are kept on the tree itself (a chain refers to its tree, so a
+    cache outside it would keep every tree alive); frames are only ever added
+    to a tree, below existing ones, so a chain once made stays right.
+    """
+    key = (frame, None if joints is None else tuple(joints))
+    known = vars(tree).setdefault("_ik_chains", {}) if hasattr(tree, "__dict__") else {}
+    chain = known.get(key)
+    if chain is None:
+        chain = known[key] = Chain(tree, frame, joints)
+    return chain
+
+
 def chain_joints(tree, frame):
     """The joints :func:`solve` and :func:`jacobian` use for ``frame``, in column order."""
-    return list(Chain(tree, frame).joints)
+    return list(_chain(tree, frame).joints)
 
 
 def _q_matrix(chain, q, N):
@@ -173,7 +270,8 @@ def _q_matrix(chain, q, N):
     if q is not None and not isinstance(q, dict):
         raise TypeError(f"joint values must be a dict {{joint_name: value}}, not {type(q).__name__}")
     q = {} if q is None else dict(q)
-    chain.tree.resolve(q, limits="ignore")  # the tree's own clear errors for unknown joints, shapes
+    if q:
+        chain.tree.resolve(q, limits="ignore")  # the tree's own clear errors for unknown joints, shapes
     out = np.zeros((N, len(chain.joints)))
     for i, name in enumerate(chain.joints):
         v = np.asarray(q.get(name, 0.0), dtype=float)
@@ -211,7 +309,7 @@ def jacobian(tree, frame, q=None, joints=None):
     array([[-1., -1.],
            [ 1.,  0.]])
     """
-    chain = Chain(tree, frame, joints)
+    chain = _chain(tree, frame, joints)
     sizes = {np.size(v) for v in (q or {}).values() if np.ndim(v) == 1}
     if len(sizes) > 1:
         raise ValueError(f"joint value batches disagree in size: {sorted(sizes)}")
@@ -273,10 +371,10 @@ def _targets(target):
     raise ValueError(f"target must have shape (3,), (4, 4), (N, 3) or (N, 4, 4), got {t.shape}")
 
 
-def _reach(chain):
-    """A length scale (mm) of the chain: the summed lengths of its placements."""
+def _reach(steps):
+    """A length scale (mm) of a chain's joints: the summed lengths of their placements."""
     return max(1.0, sum(float(np.linalg.norm(j.placement[:3, 3])) + abs(j.q_offset if j.kind == "prismatic" else 0)
-                        for j in chain.steps))
+                        for j in steps))
 
 
 def _random_q(chain, rng, N):
@@ -308,6 +406,31 @@ class _Problem:
         if J is not None:
             J[:, 3:] *= self.weight
         return e, J, np.linalg.norm(dp, axis=1), np.linalg.norm(dr, axis=1)
+
+    def one(self):
+        """:meth:`evaluate` for a problem of one target, as a function of one configuration q (n,).
+
+        It returns ``(e, J, cost, pos, rot)``: e (m,), J (m, n), |e|² and the residuals as floats
+        (``rot`` None for a position), by :meth:`Chain.at`.
+        """
+        chain, offsets, target = self.chain, self.chain.motion_offsets(self.held), self.targets[0]
+        if self.kind == "position":
+            def evaluate(q):
+                T, J = chain.at(q, offsets, 3)
+                e = target - T[:3, 3]
+                cost = float(e @ e)
+                return e, J, cost, math.sqrt(cost), None
+            return evaluate
+        weight = self.weight
+
+        def evaluate(q):
+            T, J = chain.at(q, offsets, 6)
+            dp = target[:3, 3] - T[:3, 3]
+            dr = rotation_error(target[:3, :3], T[:3, :3])
+            J[3:] *= weight
+            e = np.concatenate([dp, weight * dr])
+            return e, J, float(e @ e), math.sqrt(dp @ dp), math.sqrt(dr @ dr)
+        return evaluate
 
     def features(self, C=None):
         """Points in task space whose squared distances approximate the cost: the position, and
@@ -346,11 +469,43 @@ class _SampleTable:
     70 % of them succeed where the nearest failed, against 35 %).
     """
 
+    KEEP = 8  # tables kept per chain (one per seed, kind and held values asked for)
+
     def __init__(self, problem, rng):
-        self.rng, self.q = rng, _random_q(problem.chain, rng, SAMPLES)
+        self._rng, self._state = rng, None
+        self.q = _random_q(problem.chain, rng, SAMPLES)
         C, _ = problem.chain.columns(self.q, problem.held, rows=0)
         self.points = problem.features(C)
         self.norm2 = np.einsum("ij,ij->i", self.points, self.points)
+
+    @classmethod
+    def cached(cls, problem, seed):
+        """The table ``_SampleTable(problem, np.random.default_rng(seed))`` makes, from the chain's cache.
+
+        Its generator continues from where the table's draws left it, so the
+        restarts draw exactly what they would from a table made afresh; it is
+        made only when a restart needs it.
+        """
+        key = (seed, problem.kind, problem.weight, tuple(sorted((k, float(v)) for k, v in problem.held.items())))
+        tables = problem.chain._tables
+        if key not in tables:
+            table = cls(problem, np.random.default_rng(seed))
+            if len(tables) >= cls.KEEP:
+                tables.pop(next(iter(tables)))
+            tables[key] = (table.q, table.points, table.norm2, table.rng.bit_generator.state)
+            return table
+        table = cls.__new__(cls)
+        table.q, table.points, table.norm2, table._state = tables[key]
+        table._rng = None
+        return table
+
+    @property
+    def rng(self):
+        """The generator of the draws past the table (a cached table's is made on first use)."""
+        if self._rng is None:
+            self._rng = np.random.Generator(np.random.PCG64())
+            self._rng.bit_generator.state = self._state
+        return self._rng
 
     def starts(self, problem, rank, k):
         """For every target of ``problem``, the samples ranked ``rank .. rank + k − 1`` by nearness
@@ -367,86 +522,176 @@ class _SampleTable:
 
 
 class _RandomStarts:
-    """Restarts after a given q0: random configurations inside the limits."""
+    """Restarts after a given q0: random configurations inside the limits (the generator made on first use)."""
 
-    def __init__(self, chain, rng):
-        self.chain, self.rng = chain, rng
+    def __init__(self, chain, seed):
+        self.chain, self.seed, self.rng = chain, seed, None
 
     def starts(self, problem, rank, k):
+        if self.rng is None:
+            self.rng = np.random.default_rng(self.seed)
         return _random_q(self.chain, self.rng, len(problem.targets) * k)
 
 
 ROUND = 64  # rows per restart round: few failing targets get several starts each
 PATIENCE = 3  # LM steps in a row with under 1 % progress before an attempt gives up (when restarts follow)
+# The damping term λ added to JᵀJ (λ² in lecture 8, numerical IK), in units of the problem's scale
+# (the mean diagonal of JᵀJ at the start); "gd" takes no λ.
+FIRST_DAMPING = {"lm": 1e-3, "dls": 1e-2, "gd": 1e-2}
+SHRINK, GROW = 0.3, 5.0  # LM: λ times these after a step that lowers the error / one that would raise it
+LEAST_DAMPING, MOST_DAMPING = 1e-12, 1e8  # λ never drops below the first; above the second the attempt stops
+PROGRESS = 0.98  # a step "makes progress" when it lowers |e|² below this fraction (|e| by about 1 %)
 
 
-def _run(problem, q, method, max_iter, tol, rot_tol, damping, step_tol, patience=None):
-    """Iterate one step rule on a batch; returns q, residuals, iterations and stalled flags per row.
+@dataclass(frozen=True)
+class _Settings:
+    """How every attempt of one :func:`solve` call iterates, and when it stops."""
 
-    The rows still iterating are kept packed together, so the last few slow
-    targets cost one small step each, not a pass over the whole batch.  With
-    ``patience`` (LM only, when a restart follows) an attempt gives up after
-    that many steps in a row that each lower its error by less than 1 %: it is
-    settling into a local minimum that is not a solution (quadratic
+    method: str
+    max_iter: int
+    tol: float
+    rot_tol: float
+    damping: float | None
+    step_tol: float = 1e-12
+
+    def reached(self, pos, rot):
+        """Success: within ``tol`` mm (and ``rot_tol`` rad for a pose); arrays or numbers."""
+        return (pos <= self.tol) if rot is None else (pos <= self.tol) & (rot <= self.rot_tol)
+
+    def first_damping(self, jtj):
+        return FIRST_DAMPING[self.method] * (1.0 if self.damping is None else self.damping) * jtj
+
+
+def _score(pos, rot, weight):
+    return pos if rot is None else pos + weight * rot
+
+
+@dataclass
+class _Attempt:
+    """Where one run of the step rule ended, per row: q, residuals, steps taken, and whether it stalled."""
+
+    q: np.ndarray
+    pos: np.ndarray
+    rot: np.ndarray | None
+    iters: np.ndarray
+    stalled: np.ndarray
+
+    @classmethod
+    def blank(cls, q, pose):
+        N = len(q)
+        return cls(q.copy(), np.zeros(N), np.zeros(N) if pose else None, np.zeros(N, dtype=int),
+                   np.zeros(N, dtype=bool))
+
+    @classmethod
+    def joined(cls, attempts):
+        """One attempt holding the rows of ``attempts``, in order."""
+        return cls(*(None if getattr(attempts[0], f.name) is None else
+                     np.concatenate([getattr(a, f.name) for a in attempts]) for f in fields(cls)))
+
+    def record(self, live, which=slice(None)):
+        """Write rows ``which`` of the batch state ``live`` (finished, or out of steps) into this attempt."""
+        r = live.rows[which]
+        self.q[r], self.pos[r], self.iters[r] = live.q[which], live.pos[which], live.iters[which]
+        self.stalled[r] = live.stuck[which]
+        if self.rot is not None:
+            self.rot[r] = live.rot[which]
+
+
+@dataclass
+class _Live:
+    """The batch state of :func:`_run`: the rows still iterating, packed together.
+
+    So the last few slow targets cost one small step each, not a pass over the
+    whole batch.  Every field has one entry per live row.
+    """
+
+    rows: np.ndarray  # which rows of the run these are
+    q: np.ndarray  # (N, n) joint values
+    e: np.ndarray  # (N, m) error: target − reached (position, then weighted orientation)
+    J: np.ndarray  # (N, m, n) its Jacobian (weighted like e)
+    pos: np.ndarray  # position residual (mm)
+    rot: np.ndarray | None  # orientation residual (rad), poses only
+    cost: np.ndarray  # |e|²
+    lam: np.ndarray  # the damping λ
+    scale: np.ndarray  # the mean diagonal of JᵀJ at the start: λ's unit
+    slow: np.ndarray  # steps in a row without progress
+    stuck: np.ndarray  # the attempt has stopped without reaching the target
+    iters: np.ndarray  # steps taken
+
+    @classmethod
+    def start(cls, problem, q, settings):
+        e, J, pos, rot = problem.evaluate(q)
+        N, n = q.shape
+        scale = np.maximum(np.einsum("nmi,nmi->n", J, J) / n, 1e-12)
+        return cls(np.arange(N), q, e, J, pos, rot, np.einsum("ij,ij->i", e, e), settings.first_damping(scale),
+                   scale, np.zeros(N, dtype=int), np.zeros(N, dtype=bool), np.zeros(N, dtype=int))
+
+    def take(self, keep):
+        """The rows where ``keep`` is True, as a new state."""
+        return _Live(*(_rows(getattr(self, name), keep) for name in _LIVE_FIELDS))
+
+
+_LIVE_FIELDS = [f.name for f in fields(_Live)]
+
+
+def _rows(x, keep):
+    return None if x is None else x[keep]
+
+
+def _choose(accept, new, old):
+    """``new`` in the accepted rows, ``old`` in the others (None stays None)."""
+    if new is None or accept.all():
+        return new
+    return np.where(accept.reshape(accept.shape + (1,) * (new.ndim - 1)), new, old)
+
+
+def _run(problem, q, settings, patience=None):
+    """Iterate the step rule on a batch from ``q``; returns an :class:`_Attempt`, one row per target.
+
+    With ``patience`` (LM only, when a restart follows) an attempt gives up
+    after that many steps in a row that each lower its error by less than
+    1 %: it is settling into a local minimum that is not a solution (quadratic
     convergence to a solution is much faster), and a fresh start is cheaper
     than the tail; :func:`solve` polishes the best attempt at the end.
     """
     chain = problem.chain
-    lo, hi = chain.lower, chain.upper
-    N, n = q.shape
-    q = np.clip(q, lo, hi)
-    out_q, out_pos, out_rot = q.copy(), np.zeros(N), (None if problem.kind == "position" else np.zeros(N))
-    iters, stalled = np.zeros(N, dtype=int), np.zeros(N, dtype=bool)
-    rows = np.arange(N)  # which targets the packed (live) rows are
+    live = _Live.start(problem, np.clip(q, chain.lower, chain.upper), settings)
+    out = _Attempt.blank(live.q, live.rot is not None)
+    sub = problem  # the targets of the live rows
+    for step in range(settings.max_iter + 1):
+        finished = settings.reached(live.pos, live.rot) | live.stuck
+        if finished.any():  # write the finished rows out and pack the rest
+            out.record(live, finished)
+            live = live.take(~finished)
+            sub = problem.subset(live.rows)
+        if live.rows.size == 0 or step == settings.max_iter:
+            break
+        live = _advance(sub, live, settings, patience)
+    out.record(live)  # the rows out of steps
+    return out
+
+
+def _advance(problem, live, settings, patience):
+    """One step of the rule for every live row: the next state (a rejected step leaves its row's q as it was)."""
+    chain = problem.chain
+    dq = _step(settings.method, live.J, live.e, live.lam, live.q, chain.lower, chain.upper)
+    q = np.clip(live.q + dq, chain.lower, chain.upper)
     e, J, pos, rot = problem.evaluate(q)
     cost = np.einsum("ij,ij->i", e, e)
-    jtj = np.maximum(np.einsum("nmi,nmi->n", J, J) / n, 1e-12)  # mean diagonal of JᵀJ: the problem's scale
-    lam = (1e-3 if method == "lm" else 1e-2) * (damping if damping is not None else 1.0) * jtj
-    slow = np.zeros(N, dtype=int)
-    stuck = np.zeros(N, dtype=bool)
-    sub = problem
-    for _ in range(max_iter + 1):
-        done = pos <= tol if rot is None else (pos <= tol) & (rot <= rot_tol)
-        finished = done | stuck
-        if finished.any():  # write the finished rows out and pack the rest
-            out_q[rows[finished]], out_pos[rows[finished]] = q[finished], pos[finished]
-            if rot is not None:
-                out_rot[rows[finished]] = rot[finished]
-            stalled[rows[finished]] = stuck[finished]
-            keep = ~finished
-            rows, q, e, J, pos, cost, lam, jtj, slow = (x[keep] for x in (rows, q, e, J, pos, cost, lam, jtj, slow))
-            rot = None if rot is None else rot[keep]
-            sub = problem.subset(rows)
-        if rows.size == 0 or _ == max_iter:
-            break
-        dq = _step(method, J, e, lam, q, lo, hi)
-        q_new = np.clip(q + dq, lo, hi)
-        e_new, J_new, pos_new, rot_new = sub.evaluate(q_new)
-        cost_new = np.einsum("ij,ij->i", e_new, e_new)
-        iters[rows] += 1
-        accept = cost_new < cost if method == "lm" else np.ones(rows.size, dtype=bool)
-        moved = np.abs(q_new - q).max(axis=1)
-        progress = accept & (cost_new < 0.98 * cost)  # |e| down by at least 1 %
-        if accept.all():
-            q, e, J, cost, pos, rot = q_new, e_new, J_new, cost_new, pos_new, rot_new
-        else:
-            q, e, cost, pos = (np.where(accept[:, None], q_new, q), np.where(accept[:, None], e_new, e),
-                               np.where(accept, cost_new, cost), np.where(accept, pos_new, pos))
-            J = np.where(accept[:, None, None], J_new, J)
-            rot = None if rot is None else np.where(accept, rot_new, rot)
-        if method == "lm":
-            lam = np.clip(np.where(accept, 0.3 * lam, 5.0 * lam), 1e-12 * jtj, None)
-            stuck = (lam > 1e8 * jtj) | (accept & (moved < step_tol))
-            if patience:
-                slow = np.where(progress, 0, slow + 1)
-                stuck |= slow >= patience
-        else:
-            stuck = moved < step_tol
-    if rows.size:  # out of iterations
-        out_q[rows], out_pos[rows] = q, pos
-        if rot is not None:
-            out_rot[rows] = rot
-    return out_q, out_pos, out_rot, iters, stalled
+    lm = settings.method == "lm"
+    accept = cost < live.cost if lm else np.ones(len(q), dtype=bool)
+    moved = np.abs(q - live.q).max(axis=1)
+    new = dict(q=q, e=e, J=J, pos=pos, rot=rot, cost=cost)
+    kept = {k: _choose(accept, v, getattr(live, k)) for k, v in new.items()}
+    if not lm:
+        return replace(live, **kept, iters=live.iters + 1, stuck=moved < settings.step_tol)
+    lam = np.maximum(np.where(accept, SHRINK * live.lam, GROW * live.lam), LEAST_DAMPING * live.scale)
+    stuck = (lam > MOST_DAMPING * live.scale) | (accept & (moved < settings.step_tol))
+    slow = live.slow
+    if patience:
+        slow = np.where(accept & (cost < PROGRESS * live.cost), 0, slow + 1)
+        stuck |= slow >= patience
+    return replace(live, **kept, iters=live.iters + 1, lam=lam, stuck=stuck, slow=slow)
 
 
 def _step(method, J, e, lam, q, lo, hi):
@@ -492,75 +737,191 @@ def _damped_step(J, e, lam):
     return np.einsum("nmi,nm->ni", J, x) if m < n else x
 
 
-def _search(problem, q_start, run, restarts, table, patience, tol, rot_tol):
+# ------------------------------------------------------------------------------------------ one target
+def _run_one(problem, q, settings, patience=None):
+    """:func:`_run` for a problem of one target: lecture 8's loop (numerical IK), written out for one configuration.
+
+    The same rule, step for step (the same numbers up to round-off): a damped
+    step, clipped onto the limits; kept when it lowers |e|² (then λ shrinks),
+    else undone (λ grows); stop at the target, when λ is huge, when q no
+    longer moves, or (``patience``) after that many steps without progress.
+    """
+    chain = problem.chain
+    lo, hi, n = chain.lower, chain.upper, len(chain.joints)
+    limits = list(zip(lo.tolist(), hi.tolist()))
+    evaluate = problem.one()
+    q = np.minimum(np.maximum(q[0], lo), hi)
+    e, J, cost, pos, rot = evaluate(q)
+    scale = max(float(np.einsum("mi,mi->", J, J)) / n, 1e-12)
+    lam = settings.first_damping(scale)
+    lm = settings.method == "lm"
+    slow, stuck, steps = 0, False, 0
+    while not (stuck or settings.reached(pos, rot)) and steps < settings.max_iter:
+        q_new = np.minimum(np.maximum(q + _step_one(settings.method, J, e, lam, q, limits), lo), hi)
+        e_new, J_new, cost_new, pos_new, rot_new = evaluate(q_new)
+        steps += 1
+        accept = cost_new < cost or not lm
+        moved = max(map(abs, (q_new - q).tolist()))
+        progress = accept and cost_new < PROGRESS * cost
+        if accept:
+            q, e, J, cost, pos, rot = q_new, e_new, J_new, cost_new, pos_new, rot_new
+        if not lm:
+            stuck = moved < settings.step_tol
+            continue
+        lam = max(SHRINK * lam if accept else GROW * lam, LEAST_DAMPING * scale)
+        stuck = lam > MOST_DAMPING * scale or (accept and moved < settings.step_tol)
+        if patience:
+            slow = 0 if progress else slow + 1
+            stuck = stuck or slow >= patience
+    return _Attempt(q[None].copy(), np.array([pos]), None if rot is None else np.array([rot]),
+                    np.array([steps]), np.array([bool(stuck)]))
+
+
+def _run_each(problem, starts, settings, patience):
+    """One target's restarts, one after another by :func:`_run_one`, up to the first that succeeds.
+
+    A batch would run them all and keep the first success in this order (see
+    :meth:`_Best.offer`): the same answer, for fewer steps.  Returns the
+    :class:`_Attempt` of the starts tried.
+    """
+    tried = []
+    for q in starts:
+        tried.append(_run_one(problem, q[None], settings, patience))
+        if settings.reached(tried[-1].pos, tried[-1].rot)[0]:
+            break
+    return _Attempt.joined(tried)
+
+
+def _step_one(method, J, e, lam, q, limits):
+    """:func:`_step` for one configuration: J (m, n), e (m,), q (n,), limits a list of (lo, hi)."""
+    if method == "gd":
+        g = J.T @ e
+        Jg = J @ g
+        alpha = float(g @ g) / max(float(Jg @ Jg), 1e-300)
+        dq = alpha * g
+    else:
+        dq = _damped_step_one(J, e, lam)
+    blocked = [(x <= low and d < 0) or (x >= high and d > 0)  # a handful of joints: plain Python is quickest
+               for x, d, (low, high) in zip(q.tolist(), dq.tolist(), limits)]
+    if any(blocked):
+        Jb = J * ~np.array(blocked)
+        dq = (Jb.T @ e) * alpha if method == "gd" else _damped_step_one(Jb, e, lam)
+    return dq
+
+
+def _damped_step_one(J, e, lam):
+    """:func:`_damped_step` for one configuration; a 3x3 system (a position) is solved by :func:`_solve3`."""
+    m, n = J.shape
+    A, b = (J @ J.T, e) if m < n else (J.T @ J, J.T @ e)
+    A.flat[:: len(A) + 1] += lam  # + λI
+    x = _solve3(A, b) if len(A) == 3 else None
+    if x is None:
+        try:
+            x = np.linalg.solve(A, b)
+        except np.linalg.LinAlgError:  # damping 0 at a singularity: the pseudo-inverse (Gauss-Newton) step
+            x = np.linalg.pinv(A) @ b
+    return J.T @ x if m < n else x
+
+
+def _solve3(A, b):
+    """x with ``A x = b`` for a 3x3 A, by Cramer's rule: ``x = adj(A) b / det(A)``.
+
+    For the 3x3 system of one position target, a few dozen multiplications in
+    plain Python are quicker than a general solver's call.  None when A is
+    singular, or too close to it for the rule (``|det| <= 1e-12 ·`` the product
+    of A's row lengths); the caller then takes numpy's solver.
+    """
+    (a, b1, c), (d, e, f), (g, h, i) = A.tolist()
+    u, v, w = b.tolist()
+    # the cofactors: adj(A) is their transpose
+    A00, A01, A02 = e * i - f * h, f * g - d * i, d * h - e * g
+    A10, A11, A12 = c * h - b1 * i, a * i - c * g, b1 * g - a * h
+    A20, A21, A22 = b1 * f - c * e, c * d - a * f, a * e - b1 * d
+    det = a * A00 + b1 * A01 + c * A02
+    size = math.sqrt((a * a + b1 * b1 + c * c) * (d * d + e * e + f * f) * (g * g + h * h + i * i))
+    if not abs(det) > 1e-12 * size:
+        return None
+    return np.array([A00 * u + A10 * v + A20 * w, A01 * u + A11 * v + A21 * w, A02 * u + A12 * v + A22 * w]) / det
+
+
+# ------------------------------------------------------------------------------------------ the search
+class _Best:
+    """The best attempt so far for every target (the answer :func:`solve` returns), as attempts come in."""
+
+    def __init__(self, first, settings, weight):
+        self.settings, self.weight = settings, weight
+        self.q, self.pos, self.iters = first.q.copy(), first.pos.copy(), first.iters.copy()
+        self.rot = None if first.rot is None else first.rot.copy()
+        self.success = settings.reached(self.pos, self.rot)
+
+    def offer(self, rows, attempt):
+        """Take the attempt's rows (row i for target ``rows[i]``) that beat the best so far.
+
+        A successful attempt beats every failed one, and the first successful one
+        (in the order the attempts were drawn) wins, as if they had been tried one
+        after another; among failures the smallest residual wins.  Every row's
+        steps count towards its target's iterations.
+        """
+        self.iters += np.bincount(rows, attempt.iters, minlength=len(self.q)).astype(int)
+        ok = self.settings.reached(attempt.pos, attempt.rot)
+        score = _score(attempt.pos, attempt.rot, self.weight)
+        order = np.lexsort((np.arange(len(rows)), np.where(ok, -np.inf, score), rows))
+        first = order[np.unique(rows[order], return_index=True)[1]]  # each target's best attempt
+        held = _score(self.pos[rows[first]], None if self.rot is None else self.rot[rows[first]], self.weight)
+        better = ok[first] | (score[first] < held)
+        target, first = rows[first][better], first[better]
+        self.q[target], self.pos[target] = attempt.q[first], attempt.pos[first]
+        if self.rot is not None:
+            self.rot[target] = attempt.rot[first]
+        self.success = self.settings.reached(self.pos, self.rot)
+
+
+def _search(problem, q_start, settings, restarts, table, patience):
     """The first attempt from ``q_start``, then rounds of restarts (from ``table``) for the targets that fail.
 
     A q0 the caller gave runs to the end, exactly as without restarts; only
     the table's starts and the restarts may give up early (``patience``).
-    Returns the best q, residuals, summed iterations and success per target.
+    One target's attempts are :func:`_run_one` (its restarts one after
+    another, :func:`_run_each`); everything else is a batch for :func:`_run`.
+    Returns the :class:`_Best` answers.
     """
     N = len(q_start)
-    q, pos, rot, iters, _ = run(problem, q_start, patience if isinstance(table, _SampleTable) else None)
-    tried = [(np.arange(N), q.copy())]  # every attempt's end (target, q), for _settle
-    success = _ok(pos, rot, tol, rot_tol)
+    one = N == 1 and problem.chain.one_ready and all(np.size(v) == 1 for v in problem.held.values())
+    attempt = (_run_one if one else _run)(problem, q_start, settings,
+                                          patience if isinstance(table, _SampleTable) else None)
+    best = _Best(attempt, settings, problem.weight)
+    tried = [(np.arange(N), attempt.q)]  # every attempt's end (target, q), for _settle
     left = restarts
-    while left > 0 and not success.all():
+    while left > 0 and not best.success.all():
         # several starts each when few targets are left: one batch of about ROUND rows
         # costs little more than one row
-        todo = np.flatnonzero(~success)
+        todo = np.flatnonzero(~best.success)
         k = min(left, max(1, ROUND // todo.size))
         starts = table.starts(problem.subset(todo), 1 + restarts - left, k)
         left -= k
-        rows = np.repeat(todo, k)
-        q2, pos2, rot2, it2, _ = run(problem.subset(rows), starts, patience)
-        tried.append((rows, q2))
-        iters += np.bincount(rows, it2, minlength=N).astype(int)
-        _keep_best(rows, q2, pos2, rot2, _ok(pos2, rot2, tol, rot_tol), q, pos, rot, problem.weight)
-        success = _ok(pos, rot, tol, rot_tol)
-    if patience and not success.all():
-        rows, ends = (np.concatenate(x) for x in zip(*tried))
-        _settle(problem, run, rows, ends, ~success, q, pos, rot, iters, tol, rot_tol)
-        success = _ok(pos, rot, tol, rot_tol)
-    return q, pos, rot, iters, success
+        if one:
+            attempt = _run_each(problem, starts, settings, patience)
+            rows = np.zeros(len(attempt.q), dtype=int)
+        else:
+            rows = np.repeat(todo, k)
+            attempt = _run(problem.subset(rows), starts, settings, patience)
+        tried.append((rows, attempt.q))
+        best.offer(rows, attempt)
+    if patience and not best.success.all():
+        _settle(problem, settings, tried, best)
+    return best
 
 
-def _settle(problem, run, rows, ends, failing, q, pos, rot, iters, tol, rot_tol):
+def _settle(problem, settings, tried, best):
     """Run every attempt of the still-failing targets to its end (no patience); the best wins.
 
     An attempt that gave up early was not yet at its local minimum, so its
     residual ranks it only roughly; settling them all finds the closest
     approximation as reliably as attempts that ran to completion.
     """
-    keep = failing[rows]
-    rows = rows[keep]
-    q2, pos2, rot2, it2, _ = run(problem.subset(rows), ends[keep])
-    iters += np.bincount(rows, it2, minlength=len(q)).astype(int)
-    _keep_best(rows, q2, pos2, rot2, _ok(pos2, rot2, tol, rot_tol), q, pos, rot, problem.weight)
-
-
-def _keep_best(rows, q2, pos2, rot2, ok2, q, pos, rot, weight):
-    """Where an attempt (row i for target ``rows[i]``) beats the best so far, keep it (in place).
-
-    A successful attempt beats every failed one, and the first successful one
-    (in the order the attempts were drawn) wins, as if they had been tried one
-    after another; among failures the smallest residual wins.
-    """
-    score2 = _score(pos2, rot2, weight)
-    order = np.lexsort((np.arange(len(rows)), np.where(ok2, -np.inf, score2), rows))
-    first = order[np.unique(rows[order], return_index=True)[1]]  # each target's best attempt
-    better = ok2[first] | (score2[first] < _score(pos[rows[first]], None if rot is None else rot[rows[first]], weight))
-    target, first = rows[first][better], first[better]
-    q[target], pos[target] = q2[first], pos2[first]
-    if rot is not None:
-        rot[target] = rot2[first]
-
-
-def _ok(pos, rot, tol, rot_tol):
-    return (pos <= tol) if rot is None else (pos <= tol) & (rot <= rot_tol)
-
-
-def _score(pos, rot, weight):
-    return pos if rot is None else pos + weight * rot
+    rows, ends = (np.concatenate(x) for x in zip(*tried))
+    keep = ~best.success[rows]
+    best.offer(rows[keep], _run(problem.subset(rows[keep]), ends[keep], settings))
 
 
 def solve(tree, frame, target, q0=None, method="lm", *, joints=None, tol=1e-6, rot_tol=1e-6,
@@ -599,7 +960,7 @@ def solve(tree, frame, target, q0=None, method="lm", *, joints=None, tol=1e-6, r
         making progress gives up early, and the still-failing targets' attempts
         are run to the end before the best is chosen.
     damping : float, optional
-        Scales the damping term added to JᵀJ (λ² in lecture 7's notation),
+        Scales the damping term added to JᵀJ (λ² in lecture 8's notation, numerical IK),
         which starts at 1e-3 ("lm") or 1e-2 ("dls") times the mean diagonal of
         JᵀJ; 0 gives the undamped Gauss-Newton step.
     orientation_weight : float, optional
@@ -610,7 +971,7 @@ def solve(tree, frame, target, q0=None, method="lm", *, joints=None, tol=1e-6, r
     IKResult
         ``q`` (every solved joint, plus the other joints of ``q0``),
         ``success``, ``residual`` (mm), ``orientation_residual`` (rad, poses
-        only), ``iterations`` (all attempts), ``reason`` when it fails.  The
+        only), ``iterations`` (of every attempt made), ``reason`` when it fails.  The
         list holds the solution as one tuple in ``.joints`` order (a batch:
         one tuple of arrays, ``.valid`` = ``success``); empty when a single
         target fails.  Joint limits hold in every answer, successful or not.
@@ -626,47 +987,44 @@ def solve(tree, frame, target, q0=None, method="lm", *, joints=None, tol=1e-6, r
     """
     if method not in METHODS:
         raise ValueError(f"method must be one of {METHODS}, got {method!r}")
-    chain = Chain(tree, frame, joints)
+    chain = _chain(tree, frame, joints)
     kind, targets, batch = _targets(target)
     N = len(targets)
-    if not np.all(np.isfinite(targets)):
+    if not np.isfinite(targets).all():
         raise ValueError("target must be finite (got NaN or inf)")
     if q0 is not None and not isinstance(q0, dict):
         raise TypeError(f"q0 must be a dict {{joint_name: value}}, not {type(q0).__name__}")
     q_start, held = _q_matrix(chain, q0, N)
     max_iter = max_iter if max_iter is not None else (2000 if method == "gd" else 100)
-    weight = float(orientation_weight) if orientation_weight is not None else _reach(chain)
+    weight = float(orientation_weight) if orientation_weight is not None else chain.reach
     if N == 0:  # an empty batch: an empty answer, every field an empty array
-        return _result(chain, q_start, np.zeros(0), None if kind == "position" else np.zeros(0),
-                       np.zeros(0, dtype=int), np.zeros(0, dtype=bool), held, batch, tol)
+        empty = _Attempt.blank(q_start, kind == "pose")
+        return _result(chain, _Best(empty, _Settings(method, 0, tol, rot_tol, damping), weight), held, batch)
     problem = _Problem(chain, kind, targets, held, weight)
-    step_tol = 1e-12
-
-    rng = np.random.default_rng(seed)
+    settings = _Settings(method, max_iter, tol, rot_tol, damping)
     if _default_start(chain, q0, held):
-        table = _SampleTable(problem, rng)
+        table = _SampleTable.cached(problem, seed)
         q_start = table.starts(problem, 0, 1)
     else:
-        table = _RandomStarts(chain, rng)
-
-    def run(sub, q, patience=None):
-        return _run(sub, q, method, max_iter, tol, rot_tol, damping, step_tol, patience)
-
+        table = _RandomStarts(chain, seed)
     patience = PATIENCE if method == "lm" and restarts > 0 else None
-    q, pos, rot, iters, success = _search(problem, q_start, run, restarts, table, patience, tol, rot_tol)
-    for i, kind in enumerate(chain.kinds):  # an unlimited revolute joint: report its angle in (−π, π]
-        if kind == "revolute" and not (np.isfinite(chain.lower[i]) or np.isfinite(chain.upper[i])):
-            q[:, i] = wrap(q[:, i])
-    return _result(chain, q, pos, rot, iters, success, held, batch, tol)
+    best = _search(problem, q_start, settings, restarts, table, patience)
+    for i in chain.free_turns:  # an unlimited revolute joint: report its angle in (−π, π]
+        best.q[:, i] = wrap(best.q[:, i])
+    return _result(chain, best, held, batch)
 
 
-def _result(chain, q, pos, rot, iters, success, held, batch, tol):
+def _result(chain, best, held, batch):
     why = ("no exact solution found within the joint limits (out of reach, or only local minima "
            "from every start); q is the closest configuration found")
-    cols = [q[:, i].copy() for i in range(q.shape[1])]
-    r = IKResult.from_branches([tuple(cols)], success[None], dict(zip(chain.joints, cols)), pos, why,
-                               single=not batch, orientation_residual=rot, iterations=np.asarray(iters, dtype=int),
-                               joints=list(chain.joints))
+    if batch:  # one branch: valid (1, N)
+        cols, valid, pos, rot, iters = ([best.q[:, i].copy() for i in range(best.q.shape[1])], best.success[None],
+                                        best.pos, best.rot, best.iters)
+    else:  # one target: plain numbers, valid (1,)
+        cols, valid, pos, iters = best.q[0].tolist(), best.success, float(best.pos[0]), int(best.iters[0])
+        rot = None if best.rot is None else float(best.rot[0])
+    r = IKResult.from_branches([tuple(cols)], valid, dict(zip(chain.joints, cols)), pos, why,
+                               orientation_residual=rot, iterations=iters, joints=list(chain.joints))
     # the other joints of q0 come back as given (numbers stay numbers, arrays stay arrays)
     held = {k: (float(v) if np.ndim(v) == 0 else v) for k, v in held.items()} if not batch else held
     r.q = {**held, **r.q}

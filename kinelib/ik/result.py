@@ -61,19 +61,22 @@ class IKResult(list):
         self.heading, self.distance, self.pose = heading, distance, pose  # cozmo_approach
 
     @classmethod
-    def from_branches(cls, branches, valid, q, residual, why, *, single=None, **fields):
+    def from_branches(cls, branches, valid, q, residual, why, *, single=None, joints=None, **fields):
         """The way every solver makes its result: from all its branches and where each is exact.
 
         Parameters
         ----------
         branches : list of tuples of arrays, one array per joint, shaped like the targets
         valid : bool array (n_branches, *shape): which branch solves which target
-        q : dict {joint: array of that shape}: the answer per target (first valid branch, or the closest)
+        q : dict {joint: array of that shape}: the answer per target (first valid branch, or the closest);
+            for one target a planar joint's value (x, y, heading) stays a (3,) array
         residual : array of that shape (mm)
         why : str or array of str: the reason where no branch is valid
         single : bool, optional
             One target given as a batch of one (the robot solvers): unpack index 0.
             Default: one target when ``valid`` has no target axis.
+        joints : list of str, optional
+            The joints' order in a branch (numerical solves), the same for every target.
         fields : the other declared fields (``orientation_residual``, ``iterations``, ``phi``, ...),
             numbers or arrays shaped like the targets.
 
@@ -94,19 +97,17 @@ class IKResult(list):
             pick = (lambda a: np.asarray(a)[..., 0] if np.ndim(a) else a)  # noqa: E731
         if single:
             ok = bool(pick(success))
-            kept = [tuple(float(pick(np.broadcast_to(v, success.shape))) for v in b)
-                    for b, good in zip(branches, valid) if bool(pick(good))]
+            kept = [tuple(float(pick(v)) for v in b) for b, good in zip(branches, valid) if bool(pick(good))]
             reason = None if ok else str(pick(np.asarray(why, dtype=object)) if np.ndim(why) else why)
-            out = {k: (v if v is None or np.ndim(v) == 0 else pick(v)) for k, v in fields.items()}
-            out = {k: (v.item() if isinstance(v, (np.ndarray, np.generic)) and np.ndim(v) == 0 else v)
-                   for k, v in out.items()}
-            return cls(kept, q={n: float(pick(v)) for n, v in q.items()}, success=ok,
-                       residual=float(pick(residual)), reason=reason, **out)
+            out = {k: _python(v if v is None or np.ndim(v) == 0 else pick(v)) for k, v in fields.items()}
+            values = {n: _float_or_array(pick(v)) for n, v in q.items()}
+            return cls(kept, q=values, success=ok,
+                       residual=float(pick(residual)), reason=reason, joints=joints, **out)
         reason = np.full(success.shape, "", dtype=object)
         reason[~success] = np.broadcast_to(np.asarray(why, dtype=object), success.shape)[~success]
         return cls([tuple(np.broadcast_to(v, success.shape).copy() for v in b) for b in branches],
                    q=q, success=success, residual=np.asarray(residual, dtype=float), reason=reason,
-                   valid=valid, **fields)
+                   valid=valid, joints=joints, **fields)
 
     @property
     def branches(self) -> list:
@@ -130,3 +131,15 @@ class IKResult(list):
                     f"max residual {np.max(self.residual):.3g} mm")
         state = "success" if self.success else f"failed ({self.reason})"
         return f"IKResult: {state}, {len(self)} branch(es), residual {self.residual:.3g} mm, q={self.q}"
+
+
+def _python(v):
+    """A 0-d numpy value as the Python number it holds; anything else as it is."""
+    return v.item() if isinstance(v, (np.ndarray, np.generic)) and v.ndim == 0 else v
+
+
+def _float_or_array(v):
+    """One target's joint value: a float, or a float array for a planar joint's (x, y, heading)."""
+    if type(v) is float:
+        return v
+    return float(v) if np.ndim(v) == 0 else np.array(v, dtype=float)

@@ -63,7 +63,8 @@ def _offset_angles(P, w, k):
     """
     rho = np.hypot(P[:, 0], P[:, 1])
     ratio = k / np.maximum(rho, 1e-300)
-    exact = np.abs(ratio) <= 1 + 1e-12
+    # 1e-9 mm of slack: a point on the axis with k = 0 (up to round-off) lies on every plane
+    exact = np.abs(k) <= rho * (1 + 1e-12) + 1e-9
     base = np.arctan2(P[:, 1], P[:, 0]) - math.atan2(w[1], w[0])
     half = np.arccos(np.clip(ratio, -1, 1))
     return wrap(base + half), wrap(base - half), exact
@@ -126,8 +127,12 @@ def calliope_look_at(target, tree=None):
     -------
     IKResult
         Branches ``(pan, tilt)`` inside the limits, facing branch first;
-        ``q = {"NECK:pan": ..., "NECK:tilt": ...}``; ``residual`` is the
-        target's distance from the optical axis (mm) by forward kinematics.
+        ``q = {"NECK:pan": ..., "NECK:tilt": ...}``: the first of them or, when
+        neither is inside the limits (a point behind the robot, near the tilt
+        axis's height), the facing branch with each angle in (−π, π] clamped
+        onto its limits;
+        ``residual`` is the target's distance from the optical axis (mm) by
+        forward kinematics.
 
     Examples
     --------
@@ -150,17 +155,19 @@ def calliope_look_at(target, tree=None):
     k = float(o @ w + c[2])  # where the optical axis sits along the tilt axis
     psi_plus, psi_minus, reach = _offset_angles(p_pan[:, :2], w[:2], k)
     branches, valid = [], []
+    # psi_minus faces the target (it is ahead of the panned x axis), psi_plus turns round and tilts
+    # back over the top; the facing branch first, for every target alike
     for psi in (psi_minus, psi_plus):
         p_tilt = _apply(invert_transform(tilt.placement), _rotz_inv(psi, p_pan))
         q_t, lam, exact = _aim(p_tilt[:, :2], c[:2], a[:2])
         q_pan, ok_p = fit(psi - pan.q_offset, pan.limits)
         q_tilt, ok_t = fit(q_t - tilt.q_offset, tilt.limits)
+        # out of the limits: the angle in (−π, π] clamped onto them (the nearer limit), not fit's shift
+        q_pan = np.where(ok_p, q_pan, np.clip(wrap(psi - pan.q_offset), *pan.limits))
+        q_tilt = np.where(ok_t, q_tilt, np.clip(wrap(q_t - tilt.q_offset), *tilt.limits))
         branches.append((q_pan, q_tilt))
         valid.append(reach & exact & ok_p & ok_t)
-    # the facing branch first: the one whose camera looks out over the front
-    order = np.argsort([np.sum(np.abs(b[0])) for b in branches], kind="stable")
-    branches = [branches[i] for i in order]
-    valid = np.array([valid[i] for i in order])
+    valid = np.array(valid)
 
     def residual(qp, qt):
         T = tree.transform("CameraFrame", "BaseFrame", {"NECK:pan": qp, "NECK:tilt": qt}, limits="ignore")
@@ -522,12 +529,10 @@ def cozmo_approach(target, pose=(0.0, 0.0, 0.0), offset=(0.0, 0.0, 0.0), drive=T
     lift_in_base = tree.position("lift_attach", q_all, limits="ignore") + off
     reached = tree.transform("base", "world", q_all, limits="ignore") @ np.append(lift_in_base, 1.0)
     residual = float(np.linalg.norm(reached[:3] - o))
-    ok = residual <= 1e-6
-    why = None if ok else ("no exact solution (the lift's height range, or the offset, cannot match the "
-                           "object); this is the closest possible")
-    # one target; q holds an array (the pose), so it is packed here, with from_branches' fields
-    return IKResult([(q, *new_pose)] if ok else [], q=q_all, success=ok, residual=residual, reason=why,
-                    heading=heading, distance=float(distance), pose=new_pose)
+    why = ("no exact solution (the lift's height range, or the offset, cannot match the object); "
+           "this is the closest possible")
+    return IKResult.from_branches([(q, *new_pose)], [residual <= 1e-6], q_all, residual, why,
+                                  heading=heading, distance=float(distance), pose=new_pose)
 
 
 def _refine_turn_only(qs, lift_point, cor_b, rho, z, lo, hi):

@@ -148,3 +148,17 @@ def test_cozmo_approach_offset_is_in_base_axes(target, offset):
     lift = tree.position("lift_attach", r.q) + np.asarray(offset, float)
     world = tree.transform("base", "world", r.q) @ np.append(lift, 1.0)
     assert np.allclose(world[:3], target, atol=1e-6)
+
+
+def test_cozmo_approach_result_is_made_like_every_other():
+    """IKResult.from_branches: the one branch is (shoulder, x, y, heading) of q; none when it fails."""
+    r = ik.cozmo_approach([300.0, 100.0, 60.0], pose=(20.0, -10.0, 0.4))
+    assert r.success is True and r.reason is None and len(r) == 1
+    assert r[0] == (r.q["shoulder"], *r.q["world"]) and isinstance(r.q["shoulder"], float)
+    assert r.q["world"].shape == (3,) and np.array_equal(r.q["world"], r.pose)
+    assert r.heading == r.pose[2] and isinstance(r.distance, float) and isinstance(r.residual, float)
+    far = ik.cozmo_approach([300.0, 0.0, 500.0])
+    assert far == [] and far.success is False and "closest possible" in far.reason
+    tree = cozmo()
+    reached = tree.transform("lift_attach", "world", far.q, limits="raise") @ [0, 0, 0, 1]
+    assert np.linalg.norm(reached[:3] - [300.0, 0.0, 500.0]) == pytest.approx(far.residual, abs=1e-9)
