@@ -3,8 +3,9 @@
 The course's library (``docs/conventions.md``): homogeneous transforms that work on
 numbers, on ``(N,)`` arrays and on sympy symbols alike; Denavit-Hartenberg
 matrices in the tree-friendly form of Tekkotsu and cozmo-tools; kinematic
-trees with named frames; the course's robots; drawings; and, in
-:mod:`kinelib.ik`, inverse kinematics.
+trees with named frames; the course's robots; drawings; orientation (axis-angle,
+roll-pitch-yaw, quaternions, slerp, the orientation error) in :mod:`kinelib.orientation`;
+and, in :mod:`kinelib.ik`, inverse kinematics.
 
 Examples
 --------
@@ -14,8 +15,8 @@ Examples
 array([27.,  0., 21.,  1.])
 """
 
-from . import robots
-from .dh import chain_fk, dh_matrix
+from . import orientation, robots
+from .dh import chain_fk, dh_matrix, standard_to_tree
 from .frames import common_ancestor, frame_to_frame
 from .transforms import (direction, general_xy, invert_transform, point, rot_x, rot_y, rot_z,
                          rot_z_slides, rotate_about, scale, to_cartesian, translate)
@@ -23,8 +24,9 @@ from .tree import Joint, JointLimitWarning, KinematicTree
 
 __all__ = [
     "translate", "rot_x", "rot_y", "rot_z", "rot_z_slides", "scale", "general_xy", "rotate_about",
-    "invert_transform", "point", "direction", "to_cartesian", "dh_matrix", "chain_fk",
+    "invert_transform", "point", "direction", "to_cartesian", "dh_matrix", "chain_fk", "standard_to_tree",
     "frame_to_frame", "common_ancestor", "KinematicTree", "Joint", "JointLimitWarning", "robots",
+    "orientation",
 ]
 
 __version__ = "0.1.0"
