@@ -29,7 +29,8 @@ from .tree import KinematicTree
 
 __all__ = [
     "cozmo", "calliope", "planar_arm",
-    "COZMO_LIFT_ARM", "COZMO_LIFT_PIVOT_HEIGHT", "COZMO_LIFT_HEIGHT_RANGE",
+    "COZMO_LIFT_ARM", "COZMO_LIFT_PIVOT_HEIGHT", "COZMO_LIFT_HEIGHT_RANGE", "COZMO_FOOTPRINT",
+    "cozmo_footprint",
     "cozmo_lift_angle", "cozmo_lift_height",
     "CHAIN_STRUCTURES",
 ]
@@ -45,14 +46,21 @@ COZMO_WHEELBASE = 45.0
 COZMO_FRONT_WHEEL_DIAMETER = 52.0
 COZMO_HOOK_SPACING = 35.0
 COZMO_COR_OFFSET_MOTION_MODEL = -19.7  # the motion model's; the cor frame uses -19.0
+# cozmo-tools, cozmo_fsm/cozmo_kin.py: the cor frame's
+# ``collision_model=Rectangle(point(), dimensions=(95, 60))``, the footprint as a
+# rectangle centred on cor, (x extent, y extent) in mm (reference/robots.md,
+# "Collision model"); cozmo-tools' path planner (rrt.py) checks it.
+COZMO_FOOTPRINT = (95.0, 60.0)
 
 
 def cozmo_lift_angle(height):
     """Shoulder angle for a lift height (mm): ``asin((h − 45) / 66)``, the SDK's formula.
 
-    The SDK's heights are measured from a point 24 mm above cozmo-tools'
-    shoulder frame (``reference/robots.md``, "Known inconsistency"); this
-    function uses the SDK's numbers as they are.
+    The SDK's heights are measured from a pivot 24 mm above cozmo-tools'
+    shoulder frame (``reference/robots.md``, "Known inconsistency"): two of
+    the three sources (the SDK and Anki's firmware headers, lift base at
+    z = 45.8) put the pivot at about 45 mm, cozmo-tools' d = 21 is the
+    outlier.  This function uses the SDK's numbers as they are.
 
     Examples
     --------
@@ -73,6 +81,41 @@ def cozmo_lift_height(angle):
     return float(out) if np.ndim(out) == 0 else out
 
 
+def cozmo_footprint(q=None, in_frame="base", tree=None):
+    """The corners of Cozmo's footprint, :data:`COZMO_FOOTPRINT` centred on ``cor`` on the floor.
+
+    cozmo-tools' collision model of the ``cor`` frame (``cozmo_kin.py``:
+    ``Rectangle(point(), dimensions=(95, 60))``), 95 mm along x and 60 mm
+    along y.  Corners front-left, back-left, back-right, front-right.
+
+    Parameters
+    ----------
+    q : dict, optional
+        Joint values; only ``world`` moves the footprint (in ``in_frame="world"``).
+    in_frame : str
+        The frame to give the corners in.
+    tree : KinematicTree, optional
+        A :func:`cozmo` tree (a new one by default).
+
+    Returns
+    -------
+    (4, 3) array, or (N, 4, 3) for a batch of ``world`` poses.
+
+    Examples
+    --------
+    >>> np.round(cozmo_footprint(), 9) + 0.0
+    array([[ 28.5,  30. ,   0. ],
+           [-66.5,  30. ,   0. ],
+           [-66.5, -30. ,   0. ],
+           [ 28.5, -30. ,   0. ]])
+    """
+    tree = tree if tree is not None else cozmo()
+    hx, hy = COZMO_FOOTPRINT[0] / 2, COZMO_FOOTPRINT[1] / 2
+    corners = np.array([[hx, hy, 0.0, 1.0], [-hx, hy, 0.0, 1.0], [-hx, -hy, 0.0, 1.0], [hx, -hy, 0.0, 1.0]])
+    T = tree.transform("cor", in_frame, q)
+    return np.swapaxes(T @ corners.T, -1, -2)[..., :3]
+
+
 def cozmo() -> KinematicTree:
     """Cozmo, after cozmo-tools' ``cozmo_fsm/cozmo_kin.py`` (2023-02-18).
 
@@ -84,6 +127,8 @@ def cozmo() -> KinematicTree:
     The rounded −11.36° and 45.41° lie just *outside* the shoulder's limits
     (−11.3598°, 45.4078°): take the ends from ``tree.limits()``.
 
+    The body's outline is cozmo-tools' collision model of the ``cor`` frame,
+    :data:`COZMO_FOOTPRINT`: a 95 x 60 mm rectangle centred on ``cor``.
     Not modelled, because no source gives them (``reference/robots.md``): the
     cliff detector, the IR headlight, the lift's bottom edge and the wheel
     centres beyond the axles.
@@ -99,7 +144,8 @@ def cozmo() -> KinematicTree:
     t.add_frame("base", description="on the floor below the centre of the front axle")
     t.add_frame("world", "base", "world",
                 description="the world frame; q = the robot's (x, y, heading) in the world, from localisation")
-    t.add_frame("cor", "base", r=-19.0, description="centre of rotation")
+    t.add_frame("cor", "base", r=-19.0,
+                description="centre of rotation; the footprint (COZMO_FOOTPRINT, 95 x 60 mm) is centred here")
     t.add_frame("front_axle", "base", d=26.0, alpha=math.pi / 2, description="front axle")
     t.add_frame("back_axle", "base", r=-46.0, alpha=math.pi / 2, description="back axle")
     t.add_frame("shoulder", "base", "revolute", d=21.0, r=-39.0, alpha=math.pi / 2,
@@ -123,6 +169,10 @@ def calliope() -> KinematicTree:
     the two frames it leaves unnamed are called ``axle`` and ``camera_mount``
     here.  Limits are on q itself; the wheels' −100 .. 100 are the .kin
     file's numbers for continuous wheels (``Joint.continuous``), kept as given.
+    ``CameraFrame`` is fixed here: the .kin file calls it prismatic (0 .. 1000000)
+    only so that Tekkotsu's ``IKThreeLink`` can stretch the camera's z axis out
+    to a target when aiming; at q = 0, its value everywhere else, it is this
+    fixed frame, so keeping it fixed changes no transform (``reference/robots.md``).
 
     Examples
     --------

@@ -19,6 +19,9 @@ def _kinelib_modules():
 
 
 MODULES = _kinelib_modules() + ["autograder.selfcheck"]
+#: numpy's own print options: the examples print as a fresh interpreter prints, whatever an earlier test set
+NUMPY_DEFAULTS = dict(edgeitems=3, threshold=1000, floatmode="maxprec", precision=8, suppress=False,
+                      linewidth=75, nanstr="nan", infstr="inf", sign="-", formatter=None, legacy=False)
 
 
 def test_every_module_is_collected():
@@ -31,7 +34,7 @@ def test_every_module_is_collected():
 @pytest.mark.parametrize("name", MODULES)
 def test_doctests(name):
     module = importlib.import_module(name)
-    with np.printoptions(legacy=False):
+    with np.printoptions(**NUMPY_DEFAULTS):
         result = doctest.testmod(module, optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE,
                                  verbose=False, report=True)
     assert result.failed == 0, f"{result.failed} of {result.attempted} doctest examples failed in {name}"
