@@ -4,7 +4,7 @@
     python3 course.py lab          # install (first time), open the course in JupyterLab
     python3 course.py test         # install (first time), run every test (pytest + nbval)
     python3 course.py grade [...]  # install (first time), grade submissions (default: submissions/)
-    python3 course.py exercises    # regenerate exercises/ from solutions/ (after editing a solution)
+    python3 course.py exercises    # re-execute solutions/ and regenerate exercises/ (after editing a solution)
     python3 course.py gradescope ex01 --out ex01.zip  # a Gradescope autograder zip (docs/gradescope.md);
                                    # --all --out DIR: DIR/exNN.zip for every exercise; --hidden-visibility V
     python3 course.py release DIR  # the student edition into DIR (docs/instructors.md); --git: a git repo
@@ -113,8 +113,8 @@ def ensure_chromium():
 
 
 #: A second environment, for the autograder's tests as an ordinary user (uid 65534): that user
-#: cannot enter a Python under /root (pyenv as root), so it gets the system Python with numpy
-#: and sympy, outside the checkout (a clone under /root would be out of its reach too).
+#: cannot enter a Python under /root (pyenv as root), so it gets the system Python with numpy,
+#: sympy and IPython (the grader reads notebooks with it), outside the checkout (a clone under /root would be out of its reach too).
 UNPRIVILEGED_VENV = Path("/var/tmp/kinegrade-unprivileged-venv")
 
 
@@ -124,11 +124,12 @@ def ensure_unprivileged_python():
     if not sys.platform.startswith("linux") or os.geteuid() != 0 or not system_python.exists():
         return
     py = UNPRIVILEGED_VENV / "bin" / "python"
-    versions = subprocess.run([PY, "-c", "import numpy, sympy; print(numpy.__version__, sympy.__version__)"],
+    versions = subprocess.run([PY, "-c", "import numpy, sympy, IPython; "
+                               "print(numpy.__version__, sympy.__version__, IPython.__version__)"],
                               capture_output=True, text=True).stdout.split()
-    if len(versions) != 2:
+    if len(versions) != 3:
         return
-    want = [f"numpy=={versions[0]}", f"sympy=={versions[1]}"]
+    want = [f"numpy=={versions[0]}", f"sympy=={versions[1]}", f"ipython=={versions[2]}"]
     stamp = UNPRIVILEGED_VENV / (".installed-" + "-".join(want).replace("==", ""))
     if stamp.exists():
         return
@@ -137,7 +138,8 @@ def ensure_unprivileged_python():
     if run([system_python, "-m", "venv", UNPRIVILEGED_VENV]) != 0 or \
             run([py, "-m", "pip", "install", "-q", "--disable-pip-version-check", *want]) != 0:
         # numpy may have no wheel for that Python: the newest that installs will do
-        if run([py, "-m", "pip", "install", "-q", "--disable-pip-version-check", "numpy", "sympy"]) != 0:
+        if run([py, "-m", "pip", "install", "-q", "--disable-pip-version-check", "numpy", "sympy",
+                "ipython"]) != 0:
             say("could not build it; the tests as an ordinary user will be skipped")
             return
     for folder, dirs, files in os.walk(UNPRIVILEGED_VENV):

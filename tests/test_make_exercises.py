@@ -104,6 +104,48 @@ def test_writing_removes_exercises_whose_solution_is_gone(tmp_path, monkeypatch)
     (tmp_path / "solutions" / "01_x.ipynb").write_text(json.dumps(_nb(_code("x = 1\n"))))
     (tmp_path / "exercises" / "02_gone.ipynb").write_text("{}")
     monkeypatch.setattr(mx, "ROOT", tmp_path)
-    assert mx.main([]) == 0
+    assert mx.main(["--no-execute"]) == 0
     assert sorted(p.name for p in (tmp_path / "exercises").iterdir()) == ["01_x.ipynb"]
     assert mx.stale(tmp_path) == []
+
+
+def _kernel_nb(*cells, exercise="ex01"):
+    nb = _nb(*cells, exercise=exercise)
+    nb["metadata"]["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    return nb
+
+
+def test_one_command_reexecutes_the_solution_then_regenerates_its_exercise(tmp_path, monkeypatch):
+    (tmp_path / "solutions").mkdir()
+    (tmp_path / "exercises").mkdir()
+    sol = tmp_path / "solutions" / "01_x.ipynb"
+    sol.write_text(json.dumps(_kernel_nb(_code("import os\nprint(6 * 7, os.path.basename(os.getcwd()))\n"))))
+    monkeypatch.setattr(mx, "ROOT", tmp_path)
+    assert mx.main(["01"]) == 0
+    cell = json.loads(sol.read_text())["cells"][0]
+    assert "".join(cell["outputs"][0]["text"]) == "42 solutions\n"     # run afresh, in the solution's own folder
+    assert "execution" not in cell["metadata"] and cell["execution_count"] == 1
+    assert mx.stale(tmp_path) == []
+    assert json.loads((tmp_path / "exercises" / "01_x.ipynb").read_text())["cells"][0]["outputs"] == []
+
+
+def test_a_solution_that_fails_to_run_stops_the_command_and_is_left_as_it_was(tmp_path, monkeypatch, capsys):
+    (tmp_path / "solutions").mkdir()
+    (tmp_path / "exercises").mkdir()
+    sol = tmp_path / "solutions" / "01_x.ipynb"
+    sol.write_text(json.dumps(_kernel_nb(_code("raise RuntimeError('broken solution')\n"))))
+    before = sol.read_text()
+    monkeypatch.setattr(mx, "ROOT", tmp_path)
+    assert mx.main([]) == 1
+    assert sol.read_text() == before and not list((tmp_path / "exercises").iterdir())
+    assert "broken solution" in capsys.readouterr().err
+
+
+def test_solutions_are_chosen_by_number_name_or_path(tmp_path):
+    (tmp_path / "solutions").mkdir()
+    for name in ("01_a.ipynb", "02_b.ipynb"):
+        (tmp_path / "solutions" / name).write_text("{}")
+    assert [p.name for p in mx.chosen(["02", "solutions/01_a.ipynb"], tmp_path)] == ["02_b.ipynb", "01_a.ipynb"]
+    assert [p.name for p in mx.chosen([], tmp_path)] == ["01_a.ipynb", "02_b.ipynb"]
+    with pytest.raises(SystemExit, match="names 0 solution notebooks"):
+        mx.chosen(["03"], tmp_path)

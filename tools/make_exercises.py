@@ -1,8 +1,16 @@
 #!/usr/bin/env python3
-"""Generate ``exercises/`` from ``solutions/``: never edit an exercise notebook by hand.
+"""Rebuild the exercise notebooks from the solutions: one command after editing a solution.
 
-    python3 tools/make_exercises.py           # (re)write exercises/*.ipynb
-    python3 tools/make_exercises.py --check   # exit 1 and list the stale ones
+    python3 course.py exercises                 # re-execute every solution, then write exercises/
+    python3 course.py exercises 05 solutions/07_numerical_ik.ipynb   # only these solutions
+    python3 course.py exercises --no-execute    # keep the solutions' outputs, only regenerate exercises/
+    python3 course.py exercises --check         # exit 1 and list stale exercise notebooks (runs nothing)
+
+(``python3 tools/make_exercises.py`` takes the same arguments.)  Each solution
+notebook is run top to bottom in a fresh kernel (nbclient), in its own folder,
+and saved with its new outputs; a cell that fails stops the command and
+nothing of that notebook is written.  Notebooks are read and written with
+nbformat.  Never edit an exercise notebook by hand.
 
 In a solution notebook:
 
@@ -22,10 +30,16 @@ autograder knows which exercise a submitted notebook is.
 from __future__ import annotations
 
 import argparse
+import copy
 import json
 import re
 import sys
 from pathlib import Path
+
+import nbformat
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import execute_notebooks  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 BEGIN = re.compile(r"^(\s*)#+\s*BEGIN SOLUTION\s*$")
@@ -70,8 +84,8 @@ def _source(cell) -> str:
 
 
 def make_exercise(solution: dict, name: str = "notebook") -> dict:
-    """The exercise version of a solution notebook (a new dict; the input is untouched)."""
-    nb = json.loads(json.dumps(solution))
+    """The exercise version of a solution notebook (a new notebook; the input is untouched)."""
+    nb = nbformat.from_dict(copy.deepcopy(dict(solution)))
     for index, cell in enumerate(nb["cells"]):
         where = f"{name}, cell {index}"
         source = _source(cell)
@@ -95,14 +109,29 @@ def make_exercise(solution: dict, name: str = "notebook") -> dict:
 
 
 def dumps(nb: dict) -> str:
-    return json.dumps(nb, indent=1, ensure_ascii=False, sort_keys=True) + "\n"
+    """The notebook's text as nbformat writes it (the form Jupyter saves)."""
+    return nbformat.writes(nbformat.from_dict(nb)) + "\n"
+
+
+def read(path: Path):
+    """A notebook file, read with nbformat (version 4).
+
+    A cell without an id (a hand-written file) gets ``cell-K`` rather than
+    nbformat's random one, so that the same solution always gives the same
+    exercise.
+    """
+    data = json.loads(Path(path).read_text(encoding="utf-8"))
+    for k, cell in enumerate(data.get("cells", []) if isinstance(data, dict) else []):
+        if isinstance(cell, dict):
+            cell.setdefault("id", f"cell-{k}")
+    return nbformat.reads(json.dumps(data), as_version=4)
 
 
 def plan(root: Path = ROOT) -> dict[Path, str]:
     """``{exercise path: the text it should have}`` for every solution notebook."""
     wanted = {}
     for sol in sorted((root / "solutions").glob("*.ipynb")):
-        nb = json.loads(sol.read_text(encoding="utf-8"))
+        nb = read(sol)
         if "exercise" not in nb.get("metadata", {}).get("kinelib", {}):
             raise MarkerError(f"{sol.name}: metadata.kinelib.exercise is missing")
         wanted[root / "exercises" / sol.name] = dumps(make_exercise(nb, sol.name))
@@ -119,15 +148,35 @@ def stale(root: Path = ROOT) -> list[str]:
     return problems
 
 
+def chosen(names, root: Path = ROOT) -> list:
+    """The solution notebooks ``names`` stand for (``05``, ``05_planar_inverse_kinematics``, a path); all when empty."""
+    every = sorted((root / "solutions").glob("*.ipynb"))
+    if not names:
+        return every
+    out = []
+    for name in names:
+        stem = Path(name).name.removesuffix(".ipynb")
+        hits = [p for p in every if p.stem == stem or p.stem.startswith(stem + "_")]
+        if len(hits) != 1:
+            raise SystemExit(f"make_exercises: {name!r} names {len(hits)} solution notebooks "
+                             f"(one of: {', '.join(p.stem for p in every)})")
+        out.append(hits[0])
+    return out
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("solutions", nargs="*", help="solution notebooks to re-execute (default: all)")
     parser.add_argument("--check", action="store_true", help="only report stale exercise notebooks")
+    parser.add_argument("--no-execute", action="store_true", help="do not re-execute the solutions")
     args = parser.parse_args(argv)
     if args.check:
         problems = stale(ROOT)
         for p in problems:
-            print(f"stale: {p}  (run python3 tools/make_exercises.py)")
+            print(f"stale: {p}  (run python3 course.py exercises)")
         return 1 if problems else 0
+    if not args.no_execute and execute_notebooks.run(chosen(args.solutions, ROOT)) != 0:
+        return 1
     wanted = plan(ROOT)
     for path, text in wanted.items():
         if not path.exists() or path.read_text(encoding="utf-8") != text:

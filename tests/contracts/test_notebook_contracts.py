@@ -22,7 +22,7 @@ def _nb(path):
     return json.loads(path.read_text(encoding="utf-8"))
 
 
-@pytest.mark.parametrize("k", range(1, 8))
+@pytest.mark.parametrize("k", range(1, 9))
 def test_lecture_has_a_picture_and_ends_with_check_yourself(k):
     (path,) = sorted((ROOT / "lectures").glob(f"{k:02d}_*.ipynb"))
     nb = _nb(path)
@@ -34,8 +34,35 @@ def test_lecture_has_a_picture_and_ends_with_check_yourself(k):
     assert "check yourself" in headings[-1].lower(), (path.name, headings[-1])
 
 
-@pytest.mark.parametrize("k", range(1, 8))
+@pytest.mark.parametrize("k", range(1, 9))
 def test_exercise_and_solution_notebooks_carry_their_exercise(k):
     for folder in ("exercises", "solutions"):
         (path,) = sorted((ROOT / folder).glob(f"{k:02d}_*.ipynb"))
         assert _nb(path)["metadata"]["kinelib"]["exercise"] == f"ex{k:02d}", path
+
+
+# --------------------------------------------------------------------------- notebooks read as notes
+NOTEBOOKS = sorted(p for folder in ("lectures", "exercises", "solutions") for p in (ROOT / folder).glob("*.ipynb"))
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "lectures").glob("*.ipynb")), ids=lambda p: p.name)
+def test_lecture_code_cells_are_short(path):
+    """Drawing code lives in kinelib.display; a lecture's cells are what a student reads (under 25 lines)."""
+    long = [(k, len("".join(c["source"]).rstrip("\n").splitlines())) for k, c in enumerate(_nb(path)["cells"])
+            if c["cell_type"] == "code" and len("".join(c["source"]).rstrip("\n").splitlines()) >= 25]
+    assert not long, f"{path.name}: cells (index, lines) of 25 lines or more: {long}"
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: f"{p.parent.name}/{p.name}")
+def test_nbval_markers_are_tags_not_comments(path):
+    comments = [k for k, c in enumerate(_nb(path)["cells"]) if c["cell_type"] == "code"
+                and any(line.lstrip().startswith("# NBVAL") for line in "".join(c["source"]).splitlines())]
+    assert not comments, f"{path.name}: cells {comments} carry '# NBVAL_...' comments; use nbval's cell tags"
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: f"{p.parent.name}/{p.name}")
+def test_no_volatile_execution_metadata_is_committed(path):
+    """Execution timestamps change on every run: a re-executed notebook must differ only where its outputs do."""
+    stamped = [k for k, c in enumerate(_nb(path)["cells"]) if "execution" in c.get("metadata", {})]
+    assert not stamped, f"{path.name}: cells {stamped} carry execution timestamps (python3 course.py exercises " \
+                        f"and tools/execute_notebooks.py leave none)"
