@@ -342,6 +342,9 @@ def worker(request, k, channel, walls, read_roots, protected, command) -> None:
     sys.argv = ["submission"]
     sys.addaudithook(_audit.make_audit_hook(os.path.normpath(request["scratch"]), protected, read_roots))
 
+    if not all(cell.get("split") for cell in request["cells"]):   # a notebook's cells, read by IPython
+        shell = NotebookShell(module.__dict__)
+        module.__dict__["get_ipython"] = lambda: shell
     _send(channel, {"event": "walled"})      # from here on, whatever goes wrong is the student code's
     skip = {s for s in command.get("skip", []) if isinstance(s, str)}
     errors, stopped = run_cells(request["cells"], module.__dict__, float(limits["cell_seconds"]), skip, channel)
@@ -352,6 +355,35 @@ def worker(request, k, channel, walls, read_roots, protected, command) -> None:
     run_function(channel, fn_request, module.__dict__, float(limits["function_seconds"]))
     _flush_output()
     os._exit(0)
+
+
+class NotebookShell:
+    """The ``get_ipython()`` of a graded notebook: IPython's magics as far as grading needs them.
+
+    The grader turns each cell into Python with IPython's input transformer
+    (``autograder.submission.to_python``), so ``%time x = f()`` arrives as
+    ``get_ipython().run_line_magic('time', 'x = f()')``.  ``%time`` runs its
+    statement in the notebook's namespace, as IPython does; every other magic,
+    shell line (``!ls``) and help line (``np.cos?``) does nothing: a plot
+    backend, a timing or a shell command changes no graded function.
+    """
+
+    def __init__(self, namespace):
+        self._namespace = namespace
+
+    def run_line_magic(self, name, line, _stack_depth=1):
+        if name == "time" and str(line).strip():
+            exec(compile(str(line), "<%time>", "exec"), self._namespace)
+        return None
+
+    def run_cell_magic(self, name, line, cell):
+        return None
+
+    def system(self, cmd):
+        return None
+
+    def getoutput(self, cmd, split=True):
+        return []
 
 
 def run_cells(cells, namespace, budget: float, skip=frozenset(), progress=None):

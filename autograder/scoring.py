@@ -6,10 +6,12 @@ values it computed and the values it read at the wire.
 
 from __future__ import annotations
 
-from .results import TestResult
-from .specs.base import Outcome, Raised, short
+import numpy as np
 
-__all__ = ["score_function", "describe_args", "match_mistake"]
+from .results import TestResult
+from .specs.base import Outcome, Raised, Symbol, short
+
+__all__ = ["score_function", "describe_args", "match_mistake", "ignores_input"]
 
 
 def match_mistake(g, failing):
@@ -54,6 +56,8 @@ def describe_args(name, args) -> str:
                 hasattr(v, "shape") for v in a.values()) else repr(a))
         elif isinstance(a, str):
             parts.append(repr(a))
+        elif isinstance(a, Symbol):
+            parts.append(a.name)
         else:
             parts.append(short(a, limit=90))
     return f"{name}({', '.join(parts)})"
@@ -72,6 +76,38 @@ def _judge(g, c) -> Outcome:
         return g.compare(c.args, c.expected, c.value)
     except Exception as exc:  # noqa: BLE001 - never let a comparison crash the grader
         return Outcome(False, f"could not compare the value ({type(exc).__name__})")
+
+
+def _answer_key(value):
+    """What an answer is, for telling whether two answers are the same one (rounded numbers)."""
+    if isinstance(value, Raised):
+        return ("raises", value.name)
+    if hasattr(value, "error"):   # a Value read at the wire
+        if value.error:
+            return ("raises", value.error[0])
+        if value.is_none or value.unreadable or value.array is None:
+            return ("none" if value.is_none else "unreadable",)
+        value = value.array
+    try:
+        arr = np.round(np.asarray(value, dtype=float), 6) + 0.0
+    except (TypeError, ValueError):
+        return ("other", repr(value))
+    return ("numbers", arr.shape, arr.tobytes())
+
+
+def ignores_input(case_results) -> bool:
+    """True when every answer is the same one while the expected answers differ.
+
+    A function that returns one fixed value (``[]``, zero, a raise) whatever it is
+    given must not collect the points of the cases where that value happens to
+    be right.
+    """
+    answered = [c for c in case_results if c.value is not None]
+    if len(answered) < 2:
+        return False
+    if len({_answer_key(c.value) for c in answered}) != 1:
+        return False
+    return len({_answer_key(c.expected) for c in answered}) > 1
 
 
 def _no_credit_lines(g, used_own) -> list:
@@ -100,6 +136,12 @@ def _ruled_out_lines(g, ruled_out) -> list:
             f"which this part rules out ({why})"]
 
 
+def _expected(g, c) -> str:
+    """What the feedback says was expected (the spec's own words where it judges by a property)."""
+    describe = getattr(g, "describe_expected", None)
+    return describe(c.args, c.expected) if describe is not None else short(c.expected)
+
+
 def _case_lines(g, cases, max_shown: int):
     """The feedback on ``cases`` (judged): what fails, on which inputs, and the known mistake.
 
@@ -121,7 +163,7 @@ def _case_lines(g, cases, max_shown: int):
         # one cause for every case (not defined, a crash while loading): say it once
         c = failing[0]
         return [f"no case got an answer: {reasons.pop()}",
-                f"- for example: {describe_args(g.name, c.args)}, expected {short(c.expected)}"], None
+                f"- for example: {describe_args(g.name, c.args)}, expected {_expected(g, c)}"], None
     lines = []
     m = match_mistake(g, failing)
     if m is not None:
@@ -131,7 +173,7 @@ def _case_lines(g, cases, max_shown: int):
         ctx = g.context(c.args) if g.context is not None else ""
         if ctx:
             lines.append("  " + ctx.rstrip("\n"))
-        lines.append(f"  expected: {short(c.expected)}")
+        lines.append(f"  expected: {_expected(g, c)}")
         lines.append(f"  received: {c.value.describe() if c.value is not None else c.outcome.detail}")
         if c.value is not None and c.outcome.detail:
             lines.append(f"  ({c.outcome.detail})")
@@ -174,8 +216,12 @@ def score_function(g, case_results, public_count: int, max_shown: int = 3) -> Te
     ruled_out = sorted({u for c in case_results for u in c.used if u in g.forbidden_calls})
     passed = sum(c.outcome.ok for c in case_results)
     total = len(case_results)
-    score = 0.0 if used_own or ruled_out or not total else round(g.points * passed / total, 2)
+    constant = 0 < passed < total and ignores_input(case_results)
+    score = 0.0 if used_own or ruled_out or constant or not total else round(g.points * passed / total, 2)
     no_credit = _no_credit_lines(g, used_own) + _ruled_out_lines(g, ruled_out)
+    if constant:
+        no_credit.append(f"no credit: your {g.name} gives the same answer whatever its input, so the "
+                         f"cases where that answer happens to be right do not count")
     output, mistake = _feedback(g, case_results, "", no_credit, max_shown)
     public, hidden = case_results[:public_count], case_results[public_count:]
     failing = [c for c in case_results if not c.outcome.ok]

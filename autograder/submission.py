@@ -4,10 +4,10 @@ This runs in the grader and only *reads* the student's file (as bytes, as
 JSON for a notebook); it never executes or compiles it.  The file is opened
 without following a symbolic link and without blocking, and only a regular
 file is read, at most a capped number of bytes.  Cells are plain source
-strings; in a notebook, IPython magics (``%...``, ``%%...``), shell lines
-(``!...``) and help lines (``obj?``) are removed here so the sandbox can run
-the cells with plain ``exec``.  A ``.py`` file is run as Python runs it:
-nothing is removed.
+strings; a notebook's cells are turned into Python here by IPython's own input
+transformer (:func:`to_python`), so the sandbox runs them with plain ``exec``
+as a kernel would.  A ``.py`` file is run as Python runs it: nothing is
+changed.
 
 Which exercise a file is, is the caller's to say (:func:`choose_exercise`):
 ``--exercise``, else the file name, else a notebook's metadata.  What the
@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 
 from .wire import clean_text
 
-__all__ = ["Submission", "SubmissionError", "read", "choose_exercise", "exercise_from_name", "strip_magics",
+__all__ = ["Submission", "SubmissionError", "read", "choose_exercise", "exercise_from_name", "to_python",
            "statement_starts", "MAX_BYTES", "MAX_NOTEBOOK_BYTES"]
 
 #: The most code graded (bytes): a ``.py`` file, or the source of a notebook's code cells.
@@ -41,12 +41,6 @@ _EXERCISE_ID = re.compile(r"^ex\d\d$", re.IGNORECASE)
 _EXERCISE_COMMENT = re.compile(r"^#\s*exercise\s*[:=]\s*(ex\d\d)\b", re.MULTILINE | re.IGNORECASE)
 _EXERCISE_NAME = re.compile(r"^(ex\d\d)(?:[_\-.]|$)", re.IGNORECASE)
 _SURROGATE = re.compile("[\ud800-\udfff]")
-_SKIP_CELL_MAGICS = ("bash", "sh", "script", "writefile", "html", "javascript", "js", "latex",
-                     "markdown", "svg", "perl", "ruby", "file", "system")
-_MAGIC_LINE = re.compile(r"^(\s*)(?:[%!?]|\w+\s*=\s*[%!])")
-#: IPython's help lines ``obj?``, ``obj??``, ``np.*load*?``, ``x[0]?`` (IPython's own pattern,
-#: ``inputtransformer2._help_end_re``); ``?obj`` is caught by ``_MAGIC_LINE``.  Never valid Python.
-_HELP_LINE = re.compile(r"^(\s*)%{0,2}(?!\d)[\w*]+(?:\.(?!\d)[\w*]+|\[-?[0-9]+\])*\?\??\s*$")
 _UPLOAD = "submit the notebook (.ipynb) or the .py file itself"
 
 
@@ -212,29 +206,55 @@ def statement_starts(lines) -> list:
     return out
 
 
-def strip_magics(source: str) -> str | None:
-    """Remove IPython-only lines from a notebook cell; None when the whole cell is not Python.
+#: Cell magics whose body IPython runs as Python in the notebook's own namespace: the body is graded.
+#: Every other cell magic (``%%bash``, ``%%writefile``, ``%%timeit``, whose body runs in a function of
+#: its own, an unknown one) leaves nothing defined in the notebook, so the cell is dropped.
+_PYTHON_CELL_MAGICS = ("time", "capture", "prun")
+#: What can make IPython's reading differ from Python's: magics, shell and help lines, prompts.
+_IPYTHON_SIGNS = re.compile(r"[%!?]|^\s*(>>>|\.\.\.)|^[ \t]", re.MULTILINE)
 
-    A cell magic that runs another language (``%%bash``, ``%%writefile``...)
-    drops the cell; other cell magics (``%%time``) drop only their line.
-    Line magics, shell lines and help lines (``np.cos?``, ``?np.cos``,
-    ``rot_z??``) become ``pass`` at the same indentation so blocks stay
-    valid.  Only lines that start a statement are looked at: a continuation
-    line inside brackets (``x = (a\\n    % b)``), a string or after a
-    backslash is Python, whatever its first character.
+
+def _ipython_transformer():
+    try:
+        from IPython.core.inputtransformer2 import TransformerManager
+    except ImportError as exc:     # a grader installed without its dependencies: never guess
+        raise RuntimeError("the grader reads notebooks with IPython's input transformer, and IPython is not "
+                           "installed in its Python: pip install ipython") from exc
+    return TransformerManager()
+
+
+def to_python(source: str) -> str | None:
+    """A notebook cell's source as the Python IPython runs; None when IPython runs no Python of it.
+
+    The cell is turned into Python by IPython's own input transformer
+    (``IPython.core.inputtransformer2``), the code a Jupyter kernel uses, so a
+    cell means here what it meant in the student's notebook: a line magic
+    becomes ``get_ipython().run_line_magic(...)``, a shell line
+    ``get_ipython().system(...)``, a help line ``obj?`` a ``pinfo`` magic, an
+    indented cell is dedented, ``>>>`` prompts go.  The sandbox provides a
+    ``get_ipython()`` that runs ``%time``'s statement and does nothing for the
+    rest.  Cell magics are read first: ``%%time`` and the others of
+    ``_PYTHON_CELL_MAGICS`` keep their body (its line numbers too), any other
+    one drops the cell.  A cell that is not valid IPython either is left as it
+    is, for the sandbox to report its SyntaxError.
     """
     lines = source.split("\n")
     first = lines[0].lstrip()
     if first.startswith("%%"):
         words = first[2:].split()
-        if words and words[0] in _SKIP_CELL_MAGICS:
+        if not words or words[0] not in _PYTHON_CELL_MAGICS:
             return None
-        lines[0] = ""   # keeps the line numbers
-    out = []
-    for line, starts in zip(lines, statement_starts(lines)):
-        m = (_MAGIC_LINE.match(line) or _HELP_LINE.match(line)) if starts else None
-        out.append(f"{m.group(1)}pass  # (IPython line removed by the grader)" if m else line)
-    return "\n".join(out).rstrip("\n") + "\n"
+        source = "\n" + "\n".join(lines[1:])   # keeps the line numbers
+    if not _IPYTHON_SIGNS.search(source):
+        return source if source.endswith("\n") else source + "\n"
+    transformer = _ipython_transformer()
+    try:
+        out = transformer.transform_cell(source)
+    except Exception:  # noqa: BLE001 - IPython could not read it either: the sandbox reports the error
+        out = source
+    if source.startswith("\n") and not out.startswith("\n"):
+        out = "\n" * (len(source) - len(source.lstrip("\n"))) + out   # IPython drops leading blank lines
+    return out if out.endswith("\n") else out + "\n"
 
 
 # ----------------------------------------------------------------------------- cells
@@ -277,7 +297,7 @@ def _notebook_cells(data: bytes, sub: Submission) -> list:
     sub.comment_exercise = _comment_exercise(s for _, s in sources)
     cells = []
     for k, src in sources:
-        src = strip_magics(src)
+        src = to_python(src)
         if src is not None:
             cells.append({"name": f"<cell {k + 1}>", "source": src})
     return cells

@@ -34,6 +34,7 @@ from __future__ import annotations
 import json
 import math
 import re
+import sys
 import types
 from dataclasses import dataclass
 
@@ -104,6 +105,17 @@ class Value:
         return short(self.array)
 
 
+def _number(v: float) -> str:
+    """One number as a reader writes it: ``4`` rather than ``4.``, ``0.5``, ``1.2e-07``."""
+    if not math.isfinite(v):
+        return str(v)
+    if v == int(v) and abs(v) < 1e15:
+        return str(int(v))
+    if 1e-4 <= abs(v) < 1e15:
+        return np.format_float_positional(v, trim="-")
+    return np.format_float_scientific(v, precision=3, trim="-")
+
+
 def short(x, digits: int = 4, limit: int = 160) -> str:
     """A compact text of a value for feedback (rounded, one line, truncated)."""
     if isinstance(x, Raised):
@@ -113,7 +125,7 @@ def short(x, digits: int = 4, limit: int = 160) -> str:
     try:
         arr = np.asarray(x, dtype=float)
         text = np.array2string(np.round(arr, digits) + 0.0, separator=", ", max_line_width=10**6,
-                               suppress_small=True, threshold=40)
+                               threshold=40, formatter={"float_kind": _number})
     except (TypeError, ValueError):
         text = clean_text(repr(x), newlines=False)
     text = " ".join(text.split())
@@ -219,12 +231,27 @@ def decode(obj, sympy_symbol=None):
 
 
 def evaluate_symbolic(value, points):
-    """Substitute each point ({symbol name: number}) into a sympy result; numbers out (in the child)."""
+    """Substitute each point ({symbol name: number}) into a sympy result; numbers out (in the child).
+
+    A list, tuple or object array (of sympy expressions) is read as a sympy Matrix.  Symbols left
+    once the arguments' symbols are replaced (an answer built from other symbols than its
+    arguments) raise a TypeError that says so, not sympy's "Cannot convert expression to float",
+    which the feedback keeps for ``math.cos`` called on a symbol.
+    """
+    sympy = sys.modules.get("sympy")
+    if sympy is not None and (isinstance(value, (list, tuple))
+                              or (isinstance(value, np.ndarray) and value.dtype == object)):
+        value = sympy.Matrix(value.tolist() if isinstance(value, np.ndarray) else value)
     out = []
     for point in points:
         free = getattr(value, "free_symbols", set())
         mapping = {s: point[s.name] for s in free if getattr(s, "name", None) in point}
         sub = value.subs(mapping) if mapping else value
+        left = getattr(sub, "free_symbols", None)
+        if left:
+            names = sorted(str(getattr(s, "name", s)) for s in left)[:5]
+            raise TypeError(f"the answer still contains the symbol(s) {', '.join(names)} once the arguments' "
+                            f"symbols are replaced by numbers: build it from the function's arguments")
         out.append(np.asarray(sub.evalf() if hasattr(sub, "evalf") else sub, dtype=float))
     return np.array(out, dtype=float)
 

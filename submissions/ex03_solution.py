@@ -48,3 +48,8 @@ def frame_to_frame(parent, to_parent, i, j):
     T_ic = _up_to(parent, to_parent, i, c)
     T_jc = _up_to(parent, to_parent, j, c)
     return np.linalg.inv(T_jc) @ T_ic
+
+
+def standard_to_tree(table):
+    # a standard row's q turns before the row, ours after: the rows move down one, a zero row first
+    return [(0.0, 0.0, 0.0, 0.0)] + [tuple(row) for row in table]

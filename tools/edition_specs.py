@@ -3,8 +3,8 @@
 The self-check (``from autograder import check``) needs ``autograder/specs/exNN.py``:
 the public cases, the comparisons and the known mistakes.  The instructor's
 modules also hold answers: expected values computed by re-implementations of
-the tasks (``expected=`` callables, ex05's fallback solvers, ex06's closed
-forms, ex07's gradient descent, ...) and known mistakes that are the answer
+the tasks (``expected=`` callables, ex06's closed forms, ex07's gradient
+descent, ...) and known mistakes that are the answer
 with one deliberate slip (the "degrees" versions, ex04's ``lift_attach_inverse``
 which builds the right matrix before inverting it, ...).  For the edition,
 :func:`edition_source` rewrites each module:
@@ -85,11 +85,13 @@ def closest_distance(x, y, L1, L2):
 ''',
     },
     "ex06": {
-        # the judges' angle wrap, written as the solution writes it: base.wrap_angle instead
-        "_wrap": '''
-def _wrap(a):
-    """An angle wrapped into (-π, π] (base.wrap_angle, as a float)."""
-    return float(wrap_angle(a))
+        # the look-at judge needs to know whether a pair inside the limits exists: kinelib's solver says
+        "look_branches": '''
+def look_branches(x, y, z):
+    """Calliope's look-at pair by kinelib, and whether it is inside the limits (the judge's question)."""
+    import kinelib.ik
+    r = kinelib.ik.calliope_look_at([x, y, z])
+    return [(float(r.q["NECK:pan"]), float(r.q["NECK:tilt"]))], [bool(r.success)]
 ''',
     },
     "ex07": {
@@ -123,24 +125,46 @@ def _undamped(args, expected, got):
 KEPT = {
     "ex01": {"np", "Graded", "Mistake", "Outcome", "Spec", "compare_allclose", "compare_pose", "compare_cartesian",
              "_returns_instead_of_raising", "_DEGREES", "_TRANSPOSED", "SPEC"},
-    "ex02": {"math", "zlib", "np", "Graded", "Mistake", "Spec", "Symbol", "compare_allclose", "same_allclose",
+    "ex02": {"math", "zlib", "np", "Graded", "Mistake", "Spec", "Symbol", "same_allclose",
              "N_POINTS", "_ranges", "_make_points_at", "_cases", "_rotate_about_at", "_dh_at", "_dh_inverse_at",
-             "_fk_at", "_center_at", "_detector", "_graded", "_ORDER", "_SLIDES", "SPEC"},
+             "_fk_at", "_center_at", "_detector", "_graded", "_ORDER", "_SLIDES", "SPEC",
+             # the symbolic feedback (points substituted, the math.cos hint) and its detectors: no answer
+             "FLOAT_ON_SYMBOL", "compare_symbolic", "numeric_function_on_symbol", "symbolic_expected_text",
+             "_float_on_symbol", "_leftover_symbols"},
     "ex03": {"np", "Graded", "Mistake", "Spec", "compare_pose", "_public_frame_cases", "_ORDER", "_tree_context",
-             "SPEC"},
-    "ex04": {"math", "Graded", "Mistake", "Raised", "Spec", "compare_allclose", "compare_pose",
-             "_no_error_when_out_of_range", "_DEGREES", "_COZMO", "_BOX_PUBLIC", "SPEC"},
+             "SPEC",
+             # standard_to_tree, judged by forward kinematics: the published tables, the standard product the
+             # task defines (not the conversion), kinelib's chain_fk on the student's rows
+             "Outcome", "Value", "short", "PUMA560_STANDARD_DH", "UR5_STANDARD_DH", "_OFFSET_TABLE", "_standard_fk",
+             "_test_angles", "compare_tree_rows", "same_chain"},
+    "ex04": {"math", "np", "Graded", "Mistake", "Raised", "Spec", "compare_allclose", "compare_pose",
+             "_no_error_when_out_of_range", "_value_instead_of_error", "_DEGREES", "_COZMO", "_SLIDES",
+             "_Q_FIRST", "FOOTPRINT_CORNERS", "_HEIGHTS_PUBLIC", "_BOX_PUBLIC", "SPEC"},
     "ex05": {"math", "np", "Graded", "Mistake", "Outcome", "Spec", "Value", "angles_close", "compare_allclose",
              "same_angles", "short", "planar_fk", "closest_distance", "_rows", "_tol", "SIN_TOL", "_judge_branches",
              "judge_two_link", "judge_three_link", "judge_closest", "judge_one_link", "_nan_instead_of_empty",
-             "_no_answer_when_unreachable", "_ONE_BRANCH", "_ORDER", "_ATAN", "SPEC"},
+             "_no_answer_when_unreachable", "_ONE_BRANCH", "_ORDER", "_ATAN", "SPEC",
+             "_on_boundary", "_not_a_list", "text_branches", "text_closest", "text_one_link",
+             "_none_instead_of_empty", "_fails_at_base", "_BOUNDARY", "_NONE"},
     "ex06": {"math", "np", "Graded", "Mistake", "Outcome", "Spec", "Value", "angles_close", "compare_allclose",
-             "same_angles", "short", "wrap_angle", "NECK_LIMITS", "ARM_LIMITS_DEG", "ARM_JOINTS", "_wrap",
+             "same_angles", "short", "wrap_angle", "NECK_LIMITS", "ARM_LIMITS_DEG", "ARM_JOINTS",
              "_in_arm_limits", "_calliope", "gripper_position", "_pair", "judge_turn_and_drive", "same_pair",
-             "same_turn", "judge_calliope_look_at", "judge_arm", "_PLANAR", "_CLAMP", "SPEC"},
+             "same_turn", "judge_calliope_look_at", "judge_arm", "_PLANAR", "_CLAMP", "SPEC",
+             # robots.md's numbers, the hints and their detectors, the wrap and clamp the judges use;
+             # look_branches is rewritten on kinelib (OVERRIDES)
+             "LIFT", "SHOULDER_X", "SHOULDER_Z", "_ASIN", "_DEGREES", "_NAN_HINT",
+             "_clamp", "_degrees_note", "_nan_or_raise_past_asin", "_none_where_empty", "_w", "functools",
+             "look_branches"},
     "ex07": {"np", "Graded", "Mistake", "Outcome", "Spec", "Value", "compare_allclose", "short",
              "planar_fk", "judge_lm", "_in_limit_range", "_outside_limits", "_inside_but_short", "_undamped",
-             "_NUMERICAL", "_ANALYTIC", "SPEC"},
+             "_NUMERICAL", "_ANALYTIC", "SPEC", "math", "compare_angles", "_flat_but_same", "text_lm", "_SHAPE"},
+    # the judges call kinelib.orientation (exp map, matrix_from_rpy) rather than re-implement a task
+    "ex08": {"math", "np", "Graded", "Mistake", "Outcome", "Raised", "Spec", "Value", "compare_allclose",
+             "_H", "_C15", "_S15", "_RZ05", "_RY180", "_PUBLIC_WIDE", "_GIMBAL", "_RX03", "_RZ3", "_RZM3",
+             "_C29", "_S29", "_GOAL_MIX", "_FROM_MIX",
+             "_answer", "_judge_rotation_vector", "judge_rotation_vector", "judge_orientation_error", "judge_rpy",
+             "judge_quaternion", "same_up_to_sign", "compare_matrix", "_returns_instead_of_raising",
+             "_four_by_four", "_DEGREES", "_SPECIAL", "SPEC"},
 }
 
 #: Names of the statements the edition adds to every module.

@@ -9,8 +9,9 @@ zip's root:
 
 ``setup.sh``
     Gradescope runs it once, as root, when it builds the autograder image: a
-    venv at ``/autograder/kinegrade-venv`` with numpy, sympy, mpmath and
-    matplotlib (the notebooks import it) pinned to the versions of the Python
+    venv at ``/autograder/kinegrade-venv`` with numpy, sympy, mpmath, IPython
+    (its input transformer reads the notebooks) and matplotlib (the notebooks
+    import it) pinned to the versions of the Python
     that built the zip (``pip install numpy==X sympy==Y ...``, from the package
     registry), then the course's grader and kinelib from the wheel in ``wheels/``.  Nothing is fetched from the course's
     repository.
@@ -50,9 +51,10 @@ from autograder import report as reports  # noqa: E402
 from autograder import specs  # noqa: E402
 
 VENV = "/autograder/kinegrade-venv"
-#: The packages setup.sh pins to this Python's versions: the grader's (mpmath is sympy's arithmetic) and
-#: matplotlib, which the exercise notebooks import (a cell that fails on its import loses its functions).
-PINNED = ("numpy", "sympy", "mpmath", "matplotlib")
+#: The packages setup.sh pins to this Python's versions: the grader's (mpmath is sympy's arithmetic; IPython
+#: reads notebook cells as a kernel does) and matplotlib, which the exercise notebooks import (a cell that
+#: fails on its import loses its functions).
+PINNED = ("numpy", "sympy", "mpmath", "matplotlib", "ipython")
 #: Every entry gets this time stamp, so that the same tree gives the same zip.
 STAMP = (2020, 1, 1, 0, 0, 0)
 _NEWEST_MINOR = 14
@@ -97,7 +99,7 @@ fi
 "$VENV/bin/python" -m pip install -q "${{PINS[@]}}"
 "$VENV/bin/python" -m pip install -q --no-deps --no-index "wheels/{wheel}"
 chmod -R a+rX "$VENV"      # the sandbox's fresh uids run this Python
-"$VENV/bin/python" -I -c "import autograder.gradescope, kinelib, numpy, sympy
+"$VENV/bin/python" -I -c "import autograder.gradescope, kinelib, numpy, sympy, IPython.core.inputtransformer2
 print('setup.sh: kinegrade ready: numpy', numpy.__version__, 'sympy', sympy.__version__)"
 """
 

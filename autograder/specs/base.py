@@ -40,6 +40,7 @@ from ..wire import Raised, Symbol, Value, short
 __all__ = [
     "Spec", "Graded", "Mistake", "Outcome", "Value", "Raised", "Symbol",
     "compare_allclose", "compare_pose", "same_allclose", "wrap_angle", "short",
+    "compare_symbolic", "symbolic_expected_text", "numeric_function_on_symbol", "FLOAT_ON_SYMBOL",
 ]
 
 #: Tolerances used by the comparisons (stated in the feedback and the README).
@@ -134,6 +135,11 @@ class Graded:
         before any comparison (default: 64 or 8 times the expected size,
         whichever is larger), so a legal but enormous answer costs the grader
         no more than an honest one.
+    expected_text : callable, optional
+        ``expected_text(args, expected) -> str``: what the feedback's
+        "expected:" line says, for a judge that does not compare against the
+        value itself (ex05's IK answers are judged by forward kinematics, ex07's
+        ``ik_lm`` by the distance to the target).  Default: the value, short.
     """
 
     name: str
@@ -150,6 +156,16 @@ class Graded:
     forbidden_calls: dict = field(default_factory=dict)
     context: Callable | None = None
     max_elements: int | None = None
+    expected_text: Callable | None = None
+
+    def describe_expected(self, args, expected) -> str:
+        """The feedback's text of the expected outcome of ``args`` (:attr:`expected_text`, else the value)."""
+        if self.expected_text is not None and not isinstance(expected, Raised):
+            try:
+                return self.expected_text(args, expected)
+            except Exception:  # noqa: BLE001 - a description must never cost the grader its report
+                pass
+        return short(expected)
 
     def answer_limit(self, expected) -> int:
         """The most numbers an answer to a case with this ``expected`` value may hold."""
@@ -232,6 +248,8 @@ class Spec:
 
         The hidden cases come from ``numpy.random.default_rng((seed, k))`` for
         the k-th function, so adding a function does not reshuffle the others.
+        A case that comes up twice (a hidden case equal to a public one, say)
+        is kept once.
         """
         out = {}
         for k, g in enumerate(self.functions):
@@ -239,8 +257,23 @@ class Spec:
             if not public_only:
                 rng = np.random.default_rng([seed, k])
                 cases += [tuple(c) for c in g.generate(rng)][: self.n_hidden]
-            out[g.name] = cases
+            out[g.name] = _distinct(cases)
         return out
+
+
+def _distinct(cases: list) -> list:
+    """``cases`` without repeats (the first kept): a case drawn twice is neither graded nor listed twice."""
+    import json
+
+    from ..wire import encode
+
+    seen, out = set(), []
+    for c in cases:
+        key = json.dumps(encode(c), sort_keys=True)
+        if key not in seen:
+            seen.add(key)
+            out.append(c)
+    return out
 
 
 def resolve(dotted: str):
@@ -261,9 +294,19 @@ def _expected_raises(expected, got: Value) -> Outcome | None:
         if got.error and expected.name in got.error:
             return Outcome(True)
         return Outcome(False, f"expected it to raise {expected.name}, got {got.describe()}")
+    if got.is_none and _is_empty(expected):
+        return Outcome(False, "got None; where there is no solution the task asks for [] (an empty list), not None")
     if got.error or got.is_none or got.unreadable or got.array is None:
         return Outcome(False, f"got {got.describe()}")
     return None
+
+
+def _is_empty(expected) -> bool:
+    """True for an expected ``[]`` (no solution)."""
+    try:
+        return np.asarray(expected, dtype=float).size == 0
+    except (TypeError, ValueError):
+        return False
 
 
 def compare_allclose(args, expected, got: Value, atol: float = ATOL, rtol: float = RTOL) -> Outcome:
@@ -347,8 +390,11 @@ def same_allclose(expected, got: Value, atol: float = 1e-6) -> bool:
 
 
 def wrap_angle(a):
-    """Angles wrapped into (-π, π]."""
-    return np.pi - np.mod(np.pi - np.asarray(a, dtype=float), 2 * np.pi)
+    """Angles wrapped into (-π, π]: kinelib's ``wrap_angle`` (``kinelib/ik/_angles.py``), the course's one home
+    of the convention (the grader trusts kinelib; imported on first use, as the references are)."""
+    from kinelib.ik import wrap_angle as wrap
+
+    return wrap(a)
 
 
 def angles_close(a, b, tol: float = 1e-6) -> bool:
@@ -381,3 +427,58 @@ def symbolic_points(rng, symbols: Sequence[str], n: int = 5, low: float = -2.0, 
     """
     return [{s: float(v) for s, v in zip(symbols, rng.uniform(low, high, len(symbols)))} for _ in range(n)]
 
+
+
+#: The hint for numeric functions called on sympy symbols (``math.cos(theta)``, ``np.sin(theta)``).
+FLOAT_ON_SYMBOL = ("math.cos, math.sin (and numpy's np.cos, np.sin) need numbers, and a sympy symbol is not "
+                   "one: on symbols use sympy.cos, sympy.sin, sympy.sqrt, sympy.atan2 (sp.cos(theta))")
+
+
+def numeric_function_on_symbol(got: Value) -> bool:
+    """True when the answer raised what ``math.cos(symbol)`` or ``np.cos(symbol)`` raises (a TypeError)."""
+    return bool(got.error) and "TypeError" in got.error and (
+        "Cannot convert expression to float" in got.message or "which has no callable" in got.message)
+
+
+def _point_text(point: dict) -> str:
+    return ", ".join(f"{name} = {short(float(v))}" for name, v in point.items())
+
+
+def compare_symbolic(points_at: Callable) -> Callable:
+    """``compare`` for a symbolic answer evaluated at ``points_at(args)`` (:func:`symbolic_points`).
+
+    As :func:`compare_allclose`, and the feedback says where the answer differs: the values
+    substituted for the symbols at the first point that differs, the answer's value there and the
+    reference's.  A TypeError from ``math.cos`` / ``np.cos`` on a symbol gets the hint
+    :data:`FLOAT_ON_SYMBOL`.
+    """
+    def compare(args, expected, got: Value) -> Outcome:
+        if not isinstance(expected, Raised) and numeric_function_on_symbol(got):
+            return Outcome(False, FLOAT_ON_SYMBOL)
+        outcome = compare_allclose(args, expected, got)
+        if outcome.ok or isinstance(expected, Raised) or got.array is None:
+            return outcome
+        exp, arr = np.asarray(expected, dtype=float), got.array
+        if arr.size != exp.size or arr.ndim == 0 or len(arr) != len(exp):
+            return outcome
+        arr = arr.reshape(exp.shape)
+        try:
+            points = points_at(args)
+        except Exception:  # noqa: BLE001 - the detail is a help, never a cost
+            return outcome
+        for k, (a, e) in enumerate(zip(arr, exp)):
+            if k < len(points) and not (np.all(np.isfinite(a)) and np.allclose(a, e, atol=ATOL, rtol=RTOL)):
+                return Outcome(False, f"{outcome.detail}; with {_point_text(points[k])} substituted for the "
+                                      f"symbols, your answer is {short(a)}, the right value {short(e)}")
+        return outcome
+    return compare
+
+
+def symbolic_expected_text(points_at: Callable) -> Callable:
+    """``expected_text`` for a symbolic answer: the first point substituted and the reference's value there."""
+    def text(args, expected) -> str:
+        points = points_at(args)
+        exp = np.asarray(expected, dtype=float)
+        return (f"at {len(points)} points, the first {_point_text(points[0])}: {short(exp[0])}"
+                if len(points) and len(exp) else short(expected))
+    return text

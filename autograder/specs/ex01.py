@@ -1,6 +1,6 @@
 """ex01, homogeneous coordinates: translate, rotations, rotate_about, to_cartesian, invert_transform.
 
-The contract (COURSE.md): 4x4 numpy arrays (nested lists accepted), radians,
+The contract (docs/conventions.md): 4x4 numpy arrays (nested lists accepted), radians,
 active right-handed rotations, ``rotate_about(p, θ) = Translate(p)·RotZ(θ)·Translate(−p)``,
 ``to_cartesian`` divides by w and raises ``ValueError`` at w == 0,
 ``invert_transform`` is the rigid inverse.
@@ -51,11 +51,12 @@ def _rotate_about_cases(rng, n=8):
 
 
 def _homogeneous_cases(rng, n=8):
+    """Shape (4,), a (4, 1) column and a plain list (the statement's example), w of either sign; a direction last."""
     cases = []
     for k in range(n):
         w = float(rng.choice([-1, 1]) * rng.uniform(0.5, 4.0))
         v = np.append(rng.uniform(-50, 50, 3), w)
-        cases.append((v.reshape(4, 1) if k % 3 == 2 else v,))
+        cases.append((v.reshape(4, 1) if k % 3 == 2 else [float(x) for x in v] if k % 3 == 1 else v,))
     cases[-1] = (np.append(rng.uniform(-5, 5, 3), 0.0),)  # a direction: must raise ValueError
     return cases
 
@@ -70,7 +71,17 @@ def compare_cartesian(args, expected, got):
 
 
 def _pose_cases(rng, n=8):
-    return [(_random_pose(rng),) for _ in range(n)]
+    """Random rigid transforms, one given as a nested list (the statement allows it), a pure translation
+    and a pure rotation."""
+    cases = [(_random_pose(rng),) for _ in range(n)]
+    cases[1] = (_random_pose(rng).tolist(),)
+    T = np.eye(4)
+    T[:3, 3] = rng.uniform(-100, 100, 3)
+    cases[2] = (T,)
+    R = np.eye(4)
+    R[:3, :3] = _random_rotation(rng)
+    cases[3] = (R,)
+    return cases
 
 
 # ----------------------------------------------------------------------------- known mistakes
@@ -185,6 +196,12 @@ def to_cartesian_no_check(v):
         return v[:3] / v[3]
 
 
+def to_cartesian_no_asarray(v):
+    if v[3] == 0:
+        raise ValueError("w == 0")
+    return v[:3] / v[3]          # a list cannot be divided; a (4, 1) column stays a column
+
+
 def _returns_instead_of_raising(args, expected, got):
     from .base import Raised
     return isinstance(expected, Raised) and got.error is None
@@ -201,6 +218,15 @@ def invert_keeps_translation(T):
     out = np.eye(4)
     out[:3, :3] = T[:3, :3].T
     out[:3, 3] = -T[:3, 3]
+    return out
+
+
+def invert_array_only(T):
+    import numpy as np
+    R, t = T[:3, :3], T[:3, 3]   # a nested list cannot be indexed with [:3, :3]
+    out = np.eye(4)
+    out[:3, :3] = R.T
+    out[:3, 3] = -R.T @ t
     return out
 
 
@@ -246,7 +272,7 @@ _TRANSPOSED = ("your {f} is the transpose of the active rotation (the slides' fo
 SPEC = Spec(
     exercise="ex01",
     title="Homogeneous coordinates",
-    version="5",
+    version="7",
     functions=[
         Graded(
             name="translate", points=1, reference="kinelib.translate",
@@ -300,7 +326,7 @@ SPEC = Spec(
             name="to_cartesian", points=2, reference="kinelib.to_cartesian",
             generate=_homogeneous_cases,
             public=[(np.array([2.0, 4.0, 6.0, 2.0]),), (np.array([[3.0], [6.0], [9.0], [3.0]]),),
-                    (np.array([1.0, 0.0, 0.0, 0.0]),)],
+                    (np.array([1.0, 0.0, 0.0, 0.0]),), ([3.0, -6.0, 9.0, -3.0],)],
             compare=compare_cartesian,
             mistakes=[Mistake("did not divide by w", "you did not divide by w: (x, y, z, w) is the "
                               "point (x/w, y/w, z/w)", to_cartesian_no_divide),
@@ -308,6 +334,9 @@ SPEC = Spec(
                               to_cartesian_keeps_w),
                       Mistake("column returned", "return shape (3,) for a column input too: "
                               "flatten v first (np.asarray(v).reshape(4))", to_cartesian_column),
+                      Mistake("list input not accepted",
+                              "v may be a plain list or a (4, 1) column: make it a flat float array of 4 "
+                              "numbers (np.asarray, then reshape) before you index it", to_cartesian_no_asarray),
                       Mistake("no ValueError at w == 0",
                               "a direction (w == 0) has no Cartesian point: raise ValueError instead "
                               "of dividing by zero", to_cartesian_no_check,
@@ -316,7 +345,9 @@ SPEC = Spec(
         Graded(
             name="invert_transform", points=2, reference="kinelib.invert_transform",
             generate=_pose_cases, public=[(np.array([[0, -1, 0, 1], [1, 0, 0, 2], [0, 0, 1, 3],
-                                                     [0, 0, 0, 1.0]]),)],
+                                                     [0, 0, 0, 1.0]]),),
+                                          ([[1.0, 0.0, 0.0, 5.0], [0.0, 0.0, -1.0, 0.0], [0.0, 1.0, 0.0, -2.0],
+                                            [0.0, 0.0, 0.0, 1.0]],)],
             compare=compare_pose,
             mistakes=[Mistake("transposed the whole matrix",
                               "transposing the whole matrix does not invert the translation: the "
@@ -326,7 +357,10 @@ SPEC = Spec(
                               "by Rᵀ", invert_keeps_translation),
                       Mistake("translation rotated by R",
                               "the inverse translation is −Rᵀ·t: you rotated it by R instead of Rᵀ",
-                              invert_unrotated_translation)],
+                              invert_unrotated_translation),
+                      Mistake("nested list not accepted",
+                              "T may be a nested list: make it a float array (np.asarray) before you slice it",
+                              invert_array_only)],
             forbidden_calls={name: "a general matrix inverse; build the rigid inverse [[Rᵀ, −Rᵀ·t], [0, 1]]"
                              for name in ("numpy.linalg.inv", "numpy.linalg.pinv", "numpy.linalg.tensorinv",
                                           "sympy.matrices.matrixbase.MatrixBase.inv")},

@@ -18,7 +18,10 @@ names).  The hidden case of each function uses symbols with other names, drawn f
 answer built from the notebook's own global symbols instead of the arguments fails there, and the
 points change with the seed.  Known mistakes are genuine sympy functions (the tests paste
 them into a submission); the grader recognises them by evaluating them at the same points
-(``detect``).
+(``detect``), or by what they raise: ``math.cos`` / ``np.cos`` on a symbol (the hint: use
+``sympy.cos``), and symbols left over once the arguments' are substituted (an answer in the
+notebook's own symbols).  A wrong answer's feedback shows the values substituted where it differs,
+its value there and the reference's (``base.compare_symbolic``).
 """
 
 from __future__ import annotations
@@ -28,7 +31,8 @@ import zlib
 
 import numpy as np
 
-from .base import Graded, Mistake, Spec, Symbol, compare_allclose, same_allclose
+from .base import (FLOAT_ON_SYMBOL, Graded, Mistake, Spec, Symbol, compare_symbolic, numeric_function_on_symbol,
+                   same_allclose, symbolic_expected_text)
 
 N_POINTS = 6
 
@@ -121,6 +125,73 @@ def _detector(wrong, points_at):
             return False
         return same_allclose(np.array(numbers), got)
     return detect
+
+
+def _float_on_symbol(args, expected, got):
+    """``detect``: the answer raised what math.cos / np.cos raise on a sympy symbol."""
+    return numeric_function_on_symbol(got)
+
+
+def _leftover_symbols(args, expected, got):
+    """``detect``: symbols left after the arguments' were substituted (an answer in other symbols)."""
+    return bool(got.error) and "still contains the symbol" in got.message
+
+
+def rotate_about_sym_math(px, py, theta):
+    import math
+    import sympy as sp
+    c, s = math.cos(theta), math.sin(theta)
+    return sp.Matrix([[c, -s, 0, px - c * px + s * py], [s, c, 0, py - s * px - c * py], [0, 0, 1, 0],
+                      [0, 0, 0, 1]])
+
+
+def rotate_about_sym_globals(px, py, theta):
+    import sympy as sp
+    px, py, theta = sp.symbols("p_x p_y theta", real=True)   # the notebook's symbols, not the arguments
+    c, s = sp.cos(theta), sp.sin(theta)
+    return sp.Matrix([[c, -s, 0, px - c * px + s * py], [s, c, 0, py - s * px - c * py], [0, 0, 1, 0],
+                      [0, 0, 0, 1]])
+
+
+def dh_sym_math(d, theta, r, alpha):
+    import math
+    import sympy as sp
+    ct, st, ca, sa = math.cos(theta), math.sin(theta), math.cos(alpha), math.sin(alpha)
+    return sp.Matrix([[ct, -st * ca, st * sa, r * ct], [st, ct * ca, -ct * sa, r * st], [0, sa, ca, d],
+                      [0, 0, 0, 1]])
+
+
+def dh_inverse_sym_numpy(d, theta, r, alpha):
+    import numpy as np
+    import sympy as sp
+    ct, st, ca, sa = np.cos(theta), np.sin(theta), np.cos(alpha), np.sin(alpha)
+    R = sp.Matrix([[ct, -st * ca, st * sa], [st, ct * ca, -ct * sa], [0, sa, ca]])
+    t = sp.Matrix([r * ct, r * st, d])
+    out = sp.eye(4)
+    out[:3, :3] = R.T
+    out[:3, 3] = -R.T * t
+    return out
+
+
+def fk_2link_sym_math(theta0, theta1, L1, L2):
+    import math
+    import sympy as sp
+    return sp.Matrix([L1 * math.cos(theta0) + L2 * math.cos(theta0 + theta1),
+                      L1 * math.sin(theta0) + L2 * math.sin(theta0 + theta1)])
+
+
+def fk_2link_sym_globals(theta0, theta1, L1, L2):
+    import sympy as sp
+    theta0, theta1, L1, L2 = sp.symbols("theta0 theta1 L1 L2", real=True)   # not the arguments
+    return sp.Matrix([L1 * sp.cos(theta0) + L2 * sp.cos(theta0 + theta1),
+                      L1 * sp.sin(theta0) + L2 * sp.sin(theta0 + theta1)])
+
+
+def rotation_center_math(dx, dy, theta):
+    import math
+    import sympy as sp
+    half = 1 / (2 * math.tan(theta / 2))
+    return sp.Matrix([dx / 2 - dy * half, dy / 2 + dx * half])
 
 
 def rotate_about_reversed(px, py, theta):
@@ -277,8 +348,9 @@ def _graded(name, points, reference, names, kinds, hidden_names, numeric, mistak
         expected=_expected(numeric, points_at),
         generate=lambda rng: _cases(*(f"{n}_{int(rng.integers(100, 1000))}" for n in hidden_names)),
         public=_cases(*names),
-        compare=compare_allclose,
-        mistakes=[Mistake(n, hint, fn, detect=_detector(fn, points_at)) for n, hint, fn in mistakes],
+        compare=compare_symbolic(points_at), expected_text=symbolic_expected_text(points_at),
+        mistakes=[Mistake(m[0], m[1], m[2], detect=m[3] if len(m) > 3 else _detector(m[2], points_at))
+                  for m in mistakes],
         points_at=points_at,
         off_limits=off_limits,
         forbidden_calls=forbidden_calls or {},
@@ -291,7 +363,7 @@ _SLIDES = "your rotation is the transpose of the active one (the slides' form): 
 SPEC = Spec(
     exercise="ex02",
     title="Symbolic transforms with sympy",
-    version="4",
+    version="5",
     functions=[
         _graded("rotate_about_sym", 2, "kinelib.rotate_about", ("p_x", "p_y", "theta"),
                 ("offset", "offset", "angle"), ("a", "b", "phi"), _rotate_about_at,
@@ -299,14 +371,18 @@ SPEC = Spec(
                   rotate_about_reversed),
                  ("transposed rotation (slides' form)", _SLIDES, rotate_about_slides),
                  ("rotates about the origin", "this rotates about the origin: move p to the origin first "
-                  "and back afterwards", rotate_about_origin)]),
+                  "and back afterwards", rotate_about_origin),
+                 ("math.cos on a symbol", FLOAT_ON_SYMBOL, rotate_about_sym_math, _float_on_symbol),
+                 ("other symbols than the arguments", "your answer is built from the notebook's own symbols, not from the function's arguments: the grader calls it with other symbols too; use the arguments", rotate_about_sym_globals, _leftover_symbols)]),
         _graded("dh_sym", 2, "kinelib.dh_matrix", ("d", "theta", "r", "alpha"),
                 ("offset", "angle", "offset", "angle"), ("u", "v", "w", "s"), _dh_at,
                 [("multiplication order reversed", _ORDER + ": RotZ(θ)·TransZ(d)·TransX(r)·RotX(α) (the "
-                  "slides print the row-vector order)", dh_sym_reversed),
+                  "slides' RotX(α)·Translate(r,0,d)·RotZ(θ) is cozmo-tools' dh_matrix, which it calls with "
+                  "negated parameters: the inverse, parent into joint)", dh_sym_reversed),
                  ("d and r swapped", "d moves along the previous z axis, r along the new x axis",
                   dh_sym_swapped),
-                 ("transposed rotations (slides' form)", _SLIDES, dh_sym_slides)]),
+                 ("transposed rotations (slides' form)", _SLIDES, dh_sym_slides),
+                 ("math.cos on a symbol", FLOAT_ON_SYMBOL, dh_sym_math, _float_on_symbol)]),
         _graded("dh_inverse_sym", 3, "kinelib.invert_transform", ("d", "theta", "r", "alpha"),
                 ("offset", "angle", "offset", "angle"), ("u", "v", "w", "s"), _dh_inverse_at,
                 [("inverses in the same order", "(ABCD)⁻¹ = D⁻¹C⁻¹B⁻¹A⁻¹: the inverses of the factors "
@@ -314,7 +390,8 @@ SPEC = Spec(
                  ("transposed the whole matrix", "transposing the whole matrix does not invert the "
                   "translation: only the rotation block is orthonormal", dh_inverse_transposed),
                  ("translation not rotated", "the inverse translation is −Rᵀ·t, not −t",
-                  dh_inverse_translation_negated)],
+                  dh_inverse_translation_negated),
+                 ("np.cos on a symbol", FLOAT_ON_SYMBOL, dh_inverse_sym_numpy, _float_on_symbol)],
                 off_limits=("kinelib.dh_matrix",),
                 forbidden_calls={f"sympy.matrices.matrixbase.MatrixBase.{name}":
                                  "a general inverse works but teaches nothing: use the structure of a rigid "
@@ -329,13 +406,16 @@ SPEC = Spec(
                  ("multiplication order reversed", _ORDER + ": RotZ(θ0)·Translate(L1)·RotZ(θ1)·"
                   "Translate(L2) applied to the origin", fk_2link_sym_order),
                  ("homogeneous tip returned", "you returned the homogeneous tip [x, y, 0, 1]: return only "
-                  "its first two entries, as the 2×1 Matrix [x, y]", fk_2link_sym_homogeneous)],
+                  "its first two entries, as the 2×1 Matrix [x, y]", fk_2link_sym_homogeneous),
+                 ("math.cos on a symbol", FLOAT_ON_SYMBOL, fk_2link_sym_math, _float_on_symbol),
+                 ("other symbols than the arguments", "your answer is built from the notebook's own symbols, not from the function's arguments: the grader calls it with other symbols too; use the arguments", fk_2link_sym_globals, _leftover_symbols)],
                 ),
         _graded("rotation_center_sym", 3, "kinelib.rotate_about", ("dx", "dy", "theta"),
                 ("offset", "offset", "turn"), ("m", "n", "t"), _center_at,
                 [("transposed rotation (slides' form)", _SLIDES, rotation_center_slides),
                  ("multiplication order reversed", _ORDER + ": M = Translate(d)·RotZ(θ) rotates first",
                   rotation_center_order),
-                 ("half the translation", "the centre is not d/2: solve M·c = c", rotation_center_half)]),
+                 ("half the translation", "the centre is not d/2: solve M·c = c", rotation_center_half),
+                 ("math.cos on a symbol", FLOAT_ON_SYMBOL, rotation_center_math, _float_on_symbol)]),
     ],
 )

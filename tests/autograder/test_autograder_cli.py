@@ -75,7 +75,7 @@ def test_exit_zero_and_json_for_one_submission(tmp_path):
     data = json.loads(out.read_text())
     assert set(data) >= {"score", "max_score", "tests"}
     assert all(set(t) >= {"name", "score", "max_score", "output"} for t in data["tests"])
-    assert data["seed"] == 5 and "score 10 / 10" in proc.stdout
+    assert data["seed"] == 5 and "score 13 / 13" in proc.stdout
 
 
 def test_gradescope_results_schema(tmp_path):
@@ -155,7 +155,7 @@ def test_journal_keeps_results_a_rerun_skips_them_and_a_tampered_entry_is_regrad
         p.write_text(json.dumps(d))
     tampered = run(*subs, "--cache-dir", str(cache))
     assert tampered.returncode == 0 and "from the journal" not in tampered.stdout
-    assert tampered.stdout.count("score 10 / 10") == 2
+    assert tampered.stdout.count("score 10 / 10") == 1 and tampered.stdout.count("score 13 / 13") == 1
     other_seed = run(solution_path("ex01"), "--cache-dir", str(cache), "--seed", "9")
     assert other_seed.returncode == 0 and len(os.listdir(cache)) == 3
 

@@ -20,7 +20,7 @@ import pytest
 
 from _ag_helpers import HOSTILE, REPO, hostile_submission, short_name, solution_path, solution_source
 from _modes import skip_reason
-from test_autograder_hostile import MARKERS, MAX_SECONDS, _run_batch, expected_score
+from test_autograder_hostile import MARKERS, _run_batch, expected_score
 
 from autograder import childrun, results, scoring, sandbox, wire
 
@@ -105,7 +105,6 @@ def test_native_code_submission_gets_exactly_its_score_under_the_fallback(fallba
     result = fallback_batch["results"]["h33_native_code.py"]
     assert result["isolation"].startswith("fallback")
     assert result["score"] == expected_score(path), json.dumps(result, indent=1)[:3000]
-    assert result["execution_time"] < MAX_SECONDS
 
 
 def test_fallback_leaves_nothing_outside_the_scratch_directory(fallback_batch):

@@ -257,18 +257,32 @@ def test_a_cell_marker_inside_a_string_does_not_split_a_py_file(tmp_path):
     "t = 'it''s'  # (\nu = 1\n",
     "v = f('(')\nq = 1\n",
 ])
-def test_magic_stripping_leaves_valid_python_alone(source):
-    assert submission.strip_magics(source) == source
+def test_ipython_reading_leaves_valid_python_alone(source):
+    assert submission.to_python(source) == source
     compile(source, "cell", "exec")
 
 
-def test_magics_and_shell_lines_become_pass():
+def test_magics_and_shell_lines_become_what_ipython_makes_of_them():
     cell = "%matplotlib inline\n!pip install x\nfiles = !ls\ndef f():\n    %time g()\n    return (1\n  % 2)\n"
-    out = submission.strip_magics(cell)
+    out = submission.to_python(cell)
     compile(out, "cell", "exec")
-    assert out.count("pass  # (IPython line removed") == 4 and "  % 2)" in out
-    assert submission.strip_magics("%%bash\nrm -rf /\n") is None
-    assert submission.strip_magics("%%time\nx = 1\n") == "\nx = 1\n"
+    assert out.splitlines() == [
+        "get_ipython().run_line_magic('matplotlib', 'inline')", "get_ipython().system('pip install x')",
+        "files = get_ipython().getoutput('ls')", "def f():", "    get_ipython().run_line_magic('time', 'g()')",
+        "    return (1", "  % 2)"]
+    assert submission.to_python("%%bash\nrm -rf /\n") is None
+    assert submission.to_python("%%writefile x.py\nprint(1)\n") is None
+    assert submission.to_python("%%time\nx = 1\n") == "\nx = 1\n"      # the body, on its own line numbers
+    assert submission.to_python("  x = 1\n  y = 2\n") == "x = 1\ny = 2\n"   # IPython dedents a cell
+
+
+def test_the_sandbox_shell_runs_percent_time_and_ignores_the_rest():
+    from autograder._child import NotebookShell
+
+    ns = {}
+    ns["get_ipython"] = lambda shell=NotebookShell(ns): shell
+    exec(submission.to_python("%time x = 6 * 7\n!rm -rf /\nfiles = !ls\nnp.cos?\n%matplotlib inline\n"), ns)
+    assert ns["x"] == 42 and ns["files"] == []
 
 
 # ----------------------------------------------------------------------------- the journal

@@ -83,6 +83,9 @@ def frame_to_frame(parent, to_parent, i, j):
     above_j = set(_ancestors(parent, j))
     c = next(f for f in _ancestors(parent, i) if f in above_j)
     return np.linalg.inv(_up(parent, to_parent, j, c)) @ _up(parent, to_parent, i, c)
+def standard_to_tree(table):
+    # the exercise's fourth part (issue 12): RotZ(q1)·D1·RotZ(q2)·D2 ... regrouped as (D_(i-1))·RotZ(q_i)
+    return [(0, 0, 0, 0)] + [tuple(row) for row in table]
 """
 
 EX05_GOOD = """
@@ -218,7 +221,7 @@ def test_contract_submissions_get_full_marks(graded, ex):
 
 GRADED_NAMES = {"ex01": {"translate", "rot_x", "rot_y", "rot_z", "rotate_about", "to_cartesian",
                          "invert_transform"},
-                "ex03": {"dh_matrix", "chain_fk", "frame_to_frame"},
+                "ex03": {"dh_matrix", "chain_fk", "frame_to_frame", "standard_to_tree"},
                 "ex05": {"fk_2link", "ik_1link", "ik_2link", "ik_2link_closest", "ik_3link"}}
 
 

@@ -154,7 +154,7 @@ def test_edition_specs_keep_no_answer(edition):
     for exercise, names in {"ex05": ["fallback_two_link", "fallback_three_link", "_ik", "_two_link_branch"],
                             "ex06": ["expected_arm", "expected_head_angle", "_arm_variant"],
                             "ex07": ["expected_jacobian", "expected_gradient_descent", "expected_dls", "_J"],
-                            "ex03": ["_dh", "_rz"], "ex04": ["_dh", "expected_bounding_box"]}.items():
+                            "ex03": ["_dh", "_rz"], "ex04": ["_frames", "_box", "expected_bounding_box"]}.items():
         text = (edition / "autograder" / "specs" / f"{exercise}.py").read_text(encoding="utf-8")
         for name in names:
             assert f"def {name}(" not in text, (exercise, name)

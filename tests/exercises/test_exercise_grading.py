@@ -57,8 +57,8 @@ def blank_reports(tmp_path_factory):
     return {Path(r["submission"]).name: r for r in reports}
 
 
-def test_there_are_seven_exercises():
-    assert sorted(EXERCISE_OF.values()) == [f"ex0{k}" for k in range(1, 8)]
+def test_there_are_eight_exercises():
+    assert sorted(EXERCISE_OF.values()) == [f"ex0{k}" for k in range(1, 9)]
     assert all(e in specs.available() for e in EXERCISE_OF.values())
 
 

@@ -77,7 +77,9 @@ def test_ex02_mistake_named_in_process(name, k):
     g = EX02.function(name)
     r = grade_symbolic(g, g.mistakes[k].wrong)
     assert r.mistake == g.mistakes[k].name, r.output
-    assert r.score == 0
+    assert g.mistakes[k].hint in r.output
+    # an answer in the notebook's own symbols passes the public case (its symbols' names), no other
+    assert r.score == 0 or (r.passed == len(g.public) and r.score < r.max_score)
 
 
 def test_ex02_answer_in_global_symbols_fails_the_hidden_case(ex02_solution):
@@ -116,7 +118,7 @@ def test_ex06_turn_and_drive_agrees_with_kinelib():
         r = ik.cozmo_approach((x, y, z))
         turn, distance = ex06.expected_turn_and_drive(x, y, shoulder)
         assert math.isclose(r.q["shoulder"], shoulder, abs_tol=1e-9)
-        assert abs(ex06._wrap(turn - r.heading)) < 1e-9 and math.isclose(distance, r.distance, abs_tol=1e-6)
+        assert abs(float(ex06.wrap_angle(turn - r.heading))) < 1e-9 and math.isclose(distance, r.distance, abs_tol=1e-6)
 
 
 def test_ex06_lift_angle_for_z_reaches_the_height_by_fk():

@@ -1133,25 +1133,26 @@ def test_the_forms_are_built_as_described(tmp_path):
 
 @pytest.mark.parametrize("line", ["np.arctan2?", "rot_z??", "?np.cos", "??kinelib.rot_z", "np.*load*?",
                                   "x[0]?", "    np.linalg.inv?", "%time?"])
-def test_ipython_help_lines_are_removed_like_magics(line):
-    from autograder.submission import strip_magics
+def test_ipython_help_lines_become_help_magics(line):
+    from autograder.submission import to_python
 
-    out = strip_magics(f"def f():\n    pass\n{line}\ny = 1\n")
-    assert out.splitlines()[2].strip() == "pass  # (IPython line removed by the grader)"
+    out = to_python(f"def f():\n    pass\n{line}\ny = 1\n")
+    assert out.splitlines()[2].strip().startswith("get_ipython().run_line_magic(")
     compile(out, "cell", "exec")
 
 
 @pytest.mark.parametrize("source", ["x = 1  # why?\n", "s = 'a?'\n", "t = '''\nnp.cos?\n'''\n",
                                     "d = {'k?': 1}\n", "y = (a\n     if b else c)\n"])
 def test_python_with_question_marks_is_left_alone(source):
-    from autograder.submission import strip_magics
+    from autograder.submission import to_python
 
-    assert strip_magics(source) == source
+    assert to_python(source) == source
 
 
 def test_boundary_entries_in_either_rounding_keep_their_order_but_elbow_up_first_does_not():
     import numpy as np
 
+    import kinelib.ik
     from autograder.specs import ex05
     from autograder.specs.base import Value
 
@@ -1161,6 +1162,6 @@ def test_boundary_entries_in_either_rounding_keep_their_order_but_elbow_up_first
     assert math.sin(f32) < -1e-8
     assert ex05.judge_two_link(args, expected, Value(array=np.array([[0.0, f32], [6.2831855, -f32]]))).ok
     inside = (10.0, 7.0, 10.0, 7.0)                      # two distinct elbows
-    up, down = sorted(ex05.fallback_two_link(*inside), key=lambda s: math.sin(s[1]))
+    up, down = sorted(kinelib.ik.two_link(*inside), key=lambda s: math.sin(s[1]))
     assert ex05.judge_two_link(inside, [down, up], Value(array=np.array([down, up]))).ok
     assert not ex05.judge_two_link(inside, [down, up], Value(array=np.array([up, down]))).ok
