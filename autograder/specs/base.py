@@ -416,6 +416,15 @@ def same_angles(expected, got: Value) -> bool:
     return bool(np.all(np.nan_to_num(diff, nan=1.0) < 1e-6))
 
 
+def random_rotation(rng) -> np.ndarray:
+    """A uniformly random 3x3 rotation from ``rng`` (QR of a Gaussian matrix, signs fixed, determinant +1)."""
+    q, r = np.linalg.qr(rng.normal(size=(3, 3)))
+    q = q @ np.diag(np.sign(np.diag(r)))
+    if np.linalg.det(q) < 0:
+        q[:, 0] = -q[:, 0]
+    return q
+
+
 def symbolic_points(rng, symbols: Sequence[str], n: int = 5, low: float = -2.0, high: float = 2.0):
     """Random numeric points for checking a symbolic answer numerically.
 

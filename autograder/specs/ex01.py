@@ -1,6 +1,6 @@
 """ex01, homogeneous coordinates: translate, rotations, rotate_about, to_cartesian, invert_transform.
 
-The contract (docs/conventions.md): 4x4 numpy arrays (nested lists accepted), radians,
+The contract (docs/exercises.md, docs/conventions.md): 4x4 numpy arrays (nested lists accepted), radians,
 active right-handed rotations, ``rotate_about(p, θ) = Translate(p)·RotZ(θ)·Translate(−p)``,
 ``to_cartesian`` divides by w and raises ``ValueError`` at w == 0,
 ``invert_transform`` is the rigid inverse.
@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..drawing import as_pose, decode_arg, house_figure, is_planar, short_args, triads_figure  # no matplotlib
-from .base import Graded, Mistake, Outcome, Spec, compare_allclose, compare_pose
+from .base import Graded, Mistake, Outcome, Spec, compare_allclose, compare_pose, random_rotation
 
 # ----------------------------------------------------------------------------- inputs
 
@@ -29,18 +29,9 @@ def _offsets(rng, n=8):
     return [tuple(float(x) for x in rng.uniform(-100, 100, 3)) for _ in range(n)]
 
 
-def _random_rotation(rng):
-    """A uniformly random 3x3 rotation (QR of a Gaussian matrix, determinant +1)."""
-    q, r = np.linalg.qr(rng.normal(size=(3, 3)))
-    q = q @ np.diag(np.sign(np.diag(r)))
-    if np.linalg.det(q) < 0:
-        q[:, 0] = -q[:, 0]
-    return q
-
-
 def _random_pose(rng):
     T = np.eye(4)
-    T[:3, :3] = _random_rotation(rng)
+    T[:3, :3] = random_rotation(rng)
     T[:3, 3] = rng.uniform(-100, 100, 3)
     return T
 
@@ -79,7 +70,7 @@ def _pose_cases(rng, n=8):
     T[:3, 3] = rng.uniform(-100, 100, 3)
     cases[2] = (T,)
     R = np.eye(4)
-    R[:3, :3] = _random_rotation(rng)
+    R[:3, :3] = random_rotation(rng)
     cases[3] = (R,)
     return cases
 

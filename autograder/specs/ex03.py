@@ -1,6 +1,6 @@
 """ex03, chains and trees: dh_matrix, chain_fk, frame_to_frame, standard_to_tree.
 
-The contract (docs/conventions.md): ``dh_matrix(d, θ, r, α) = RotZ(θ)·TransZ(d)·TransX(r)·RotX(α)``;
+The contract (docs/exercises.md, docs/conventions.md): ``dh_matrix(d, θ, r, α) = RotZ(θ)·TransZ(d)·TransX(r)·RotX(α)``;
 ``chain_fk(dh_rows, q) = Π_i dh_matrix(*dh_rows[i])·RotZ(q[i])``;
 ``frame_to_frame(parent, to_parent, i, j)`` maps coordinates in frame i into
 frame j through the lowest common ancestor.  The inputs of frame_to_frame are

@@ -21,18 +21,9 @@ import math
 
 import numpy as np
 
-from .base import Graded, Mistake, Outcome, Raised, Spec, Value, compare_allclose
+from .base import Graded, Mistake, Outcome, Raised, Spec, Value, compare_allclose, random_rotation
 
 # ----------------------------------------------------------------------------- inputs (seeded)
-
-
-def _random_rotation(rng):
-    """A uniformly random 3x3 rotation (QR of a Gaussian matrix, determinant +1)."""
-    q, r = np.linalg.qr(rng.normal(size=(3, 3)))
-    q = q @ np.diag(np.sign(np.diag(r)))
-    if np.linalg.det(q) < 0:
-        q[:, 0] = -q[:, 0]
-    return q
 
 
 def _unit(rng):
@@ -72,7 +63,7 @@ def _axis_angle_cases(rng, n=8):
 
 
 def _rotation_cases(rng, n=8):
-    out = [(_random_rotation(rng),) for _ in range(n - 3)]
+    out = [(random_rotation(rng),) for _ in range(n - 3)]
     a = _unit(rng)
     c, s, t = math.cos(2.7), math.sin(2.7), 2.7                # a wide angle (155°): the symmetric part decides
     K = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
@@ -88,7 +79,7 @@ def _rpy_cases(rng, n=8):
 
 
 def _rpy_from_matrix_cases(rng, n=8):
-    out = [(_random_rotation(rng),) for _ in range(n - 3)]
+    out = [(random_rotation(rng),) for _ in range(n - 3)]
     r, y = rng.uniform(-math.pi, math.pi, 2)
     out.append((_gimbal_lock(float(r), 1.0, float(y)),))
     out.append((_gimbal_lock(float(y), -1.0, float(r)),))
@@ -116,8 +107,8 @@ def _slerp_cases(rng, n=8):
 
 
 def _error_cases(rng, n=8):
-    out = [(_random_rotation(rng), _random_rotation(rng)) for _ in range(n - 3)]
-    R = _random_rotation(rng)
+    out = [(random_rotation(rng), random_rotation(rng)) for _ in range(n - 3)]
+    R = random_rotation(rng)
     out.append((_half_turn(_unit(rng)) @ R, R))                 # exactly 180° apart
     t = float(rng.uniform(2.0, 3.0))
     out.append((_rz(t), _rz(-t)))                              # goal·Rᵀ turns by 2t > π: the angle must wrap
