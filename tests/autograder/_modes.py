@@ -6,11 +6,13 @@
     ``KINEGRADE_SANDBOX=fallback`` as root: what Gradescope's containers give
     (no user namespaces): a fresh uid per child, Landlock, seccomp.
 ``fallback-user``
-    The fallback with the grader itself an ordinary user (uid 65534, via
-    ``setpriv``): an instructor's laptop without bubblewrap.  That user cannot
-    enter a Python under ``/root``, so it runs the system Python's venv that
-    ``course.py`` makes (``KINEGRADE_UNPRIVILEGED_PYTHON``), on a
-    world-readable copy of ``autograder/`` and ``kinelib/``.
+    The fallback with the grader itself an ordinary user: an instructor's
+    laptop without bubblewrap.  When the tests run as root, that user is uid
+    65534, via ``setpriv``; it cannot enter a Python under ``/root``, so it runs
+    the system Python's venv that ``course.py`` makes
+    (``KINEGRADE_UNPRIVILEGED_PYTHON``), on a world-readable copy of
+    ``autograder/`` and ``kinelib/``.  When the tests already run as an
+    ordinary user, the grader simply runs as that user.
 
 Each mode is skipped, with the reason, where this machine cannot run it.
 """
@@ -41,7 +43,8 @@ def skip_reason(mode: str) -> str | None:
     if mode == "bwrap":
         return None if sandbox.bwrap_available() else "bubblewrap is not usable here"
     if not sandbox.is_root():
-        return "needs root (a fresh uid per child; setpriv to become an ordinary user)"
+        # an ordinary user is what fallback-user means: it runs as this user, with nothing to change
+        return None if mode == "fallback-user" else "needs root (a fresh uid per child)"
     if mode == "fallback-user":
         if not shutil.which("setpriv"):
             return "no setpriv"
@@ -71,7 +74,7 @@ def grader_command(mode: str, tmp: str, extra_env=None):
     if mode == "bwrap":
         return [sys.executable, "-m", "autograder"], env, REPO
     env["KINEGRADE_SANDBOX"] = "fallback"
-    if mode == "fallback-root":
+    if mode == "fallback-root" or not sandbox.is_root():   # root's fallback, or an ordinary user's own
         return [sys.executable, "-m", "autograder"], env, REPO
     code = _world_readable_copy(tmp)
     for folder, dirs, files in os.walk(tmp):
@@ -86,8 +89,8 @@ def grader_command(mode: str, tmp: str, extra_env=None):
 
 
 def mode_folder(mode: str, tmp_path_factory, request) -> str:
-    """A folder for one run: pytest's, or, for the ordinary user, one it can reach (pytest's are root's)."""
-    if mode != "fallback-user":
+    """A folder for one run: pytest's, or, for uid 65534 under root, one it can reach (pytest's are root's)."""
+    if mode != "fallback-user" or not sandbox.is_root():
         return str(tmp_path_factory.mktemp(f"hostile-{mode}"))
     folder = tempfile.mkdtemp(prefix="kinegrade-user-test-")
     request.addfinalizer(lambda: shutil.rmtree(folder, ignore_errors=True))
