@@ -48,7 +48,7 @@ from ._backend import as_float_array, build, check_scalar_or_batch, is_symbolic,
 
 __all__ = [
     "skew", "matrix_from_axis_angle", "axis_angle_from_matrix", "matrix_from_rotation_vector",
-    "rotation_vector_from_matrix", "matrix_from_rpy", "rpy_from_matrix", "matrix_from_quaternion",
+    "rotation_vector_from_matrix", "rotation_log", "matrix_from_rpy", "rpy_from_matrix", "matrix_from_quaternion",
     "quaternion_from_matrix", "quaternion_from_axis_angle", "quaternion_multiply", "quaternion_conjugate",
     "quaternion_slerp", "matrix_slerp", "orientation_error", "check_rotation", "GIMBAL_LOCK_TOL",
     "draw_triads", "draw_sphere_paths", "view_projection",
@@ -241,8 +241,20 @@ def _vee_skew_part(R):
                            R[..., 1, 0] - R[..., 0, 1]], axis=-1)
 
 
-def _log(R):
-    """Rotation vectors of an (N, 3, 3) stack of rotations, ``|ω| <= π``."""
+def rotation_log(R):
+    """Rotation vectors of an (N, 3, 3) stack of rotations, ``|ω| <= π``: the log map, unchecked.
+
+    The one home of the log map: :func:`rotation_vector_from_matrix` and
+    :func:`orientation_error` check their input and call it, and so does
+    full-pose IK (:func:`kinelib.ik.rotation_error`) on rotations it computed
+    itself, where a check every iteration would cost time for nothing.
+
+    Examples
+    --------
+    >>> from kinelib import rot_z
+    >>> np.round(rotation_log(rot_z(0.5)[None, :3, :3]), 12) + 0.0
+    array([[0. , 0. , 0.5]])
+    """
     v = _vee_skew_part(R)                                  # sin θ · a
     s = np.linalg.norm(v, axis=-1)
     c = np.clip((np.trace(R, axis1=-2, axis2=-1) - 1) / 2, -1.0, 1.0)
@@ -284,7 +296,7 @@ def rotation_vector_from_matrix(R):
         v = sp.Matrix([M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]])
         return theta / (2 * sp.sin(theta)) * v
     A, batch = check_rotation(R)
-    return _unbatch(_log(A), batch)
+    return _unbatch(rotation_log(A), batch)
 
 
 def axis_angle_from_matrix(R):
@@ -581,7 +593,7 @@ def matrix_slerp(R0, R1, t):
     A0, batch0 = check_rotation(R0, "R0")
     A1, batch1 = check_rotation(R1, "R1")
     t = check_scalar_or_batch("t", t)
-    omega = _log(A1 @ np.swapaxes(A0, -1, -2))
+    omega = rotation_log(A1 @ np.swapaxes(A0, -1, -2))
     steps = np.asarray(t, dtype=float)[..., None] * omega
     R = matrix_from_rotation_vector(steps.reshape(-1, 3)) @ A0
     return R if (batch0 or batch1 or np.ndim(t)) else R[0]
@@ -612,7 +624,7 @@ def orientation_error(R_goal, R):
     A, batch_r = check_rotation(R, "R")
     if batch_g and batch_r and len(G) != len(A):
         raise ValueError(f"R_goal and R stacks disagree in length: {len(G)} vs {len(A)}")
-    return _unbatch(_log(G @ np.swapaxes(A, -1, -2)), batch_g or batch_r)
+    return _unbatch(rotation_log(G @ np.swapaxes(A, -1, -2)), batch_g or batch_r)
 
 
 # ----------------------------------------------------------------------------- pictures

@@ -51,6 +51,7 @@ from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
+from ..orientation import rotation_log
 from ._angles import wrap
 from .result import IKResult
 
@@ -323,6 +324,9 @@ def jacobian(tree, frame, q=None, joints=None):
 def rotation_error(R_target, R):
     """Axis-angle vector ω with ``exp(ω) · R = R_target`` (root frame): (3,) for (3, 3), (N, 3) for stacks.
 
+    The orientation error of full-pose IK, :func:`kinelib.orientation.orientation_error` without its input
+    checks (the rotations are the solver's own): the log map of ``R_target · Rᵀ``.
+
     Examples
     --------
     >>> import numpy as np
@@ -333,25 +337,7 @@ def rotation_error(R_target, R):
     R_target, R = np.asarray(R_target, dtype=float), np.asarray(R, dtype=float)
     if R_target.ndim == 2 and R.ndim == 2:
         return rotation_error(R_target[None], R[None])[0]
-    E = R_target @ np.swapaxes(R, -1, -2)
-    cos = np.clip((np.trace(E, axis1=-2, axis2=-1) - 1) / 2, -1.0, 1.0)
-    angle = np.arccos(cos)
-    v = 0.5 * np.stack([E[:, 2, 1] - E[:, 1, 2], E[:, 0, 2] - E[:, 2, 0], E[:, 1, 0] - E[:, 0, 1]], axis=-1)
-    sin = np.sin(angle)
-    scale = np.where(sin > 1e-9, angle / np.where(sin > 1e-9, sin, 1.0), 1.0)
-    omega = scale[:, None] * v
-    near_pi = cos < -0.5
-    if np.any(near_pi):
-        # the skew part vanishes at 180°; take the axis from the symmetric part instead
-        S = 0.5 * (E[near_pi] + np.swapaxes(E[near_pi], -1, -2))
-        c = cos[near_pi][:, None, None]
-        A = (S - c * np.eye(3)) / (1 - c)  # = a aᵀ
-        diag = np.diagonal(A, axis1=-2, axis2=-1)
-        k = np.argmax(diag, axis=-1)
-        a = A[np.arange(len(k)), :, k] / np.sqrt(np.maximum(diag[np.arange(len(k)), k], 1e-300))[:, None]
-        sign = np.where(np.sum(a * v[near_pi], axis=-1) < 0, -1.0, 1.0)
-        omega[near_pi] = (sign * angle[near_pi])[:, None] * a
-    return omega
+    return rotation_log(R_target @ np.swapaxes(R, -1, -2))   # the orientation lecture's log map
 
 
 def _targets(target):
