@@ -124,7 +124,7 @@ def _undamped(args, expected, got):
 #: detectors, public inputs, constants, imports).  A change here is a review of the new code.
 KEPT = {
     "ex01": {"np", "Graded", "Mistake", "Outcome", "Spec", "compare_allclose", "compare_pose", "compare_cartesian",
-             "_returns_instead_of_raising", "_DEGREES", "_TRANSPOSED", "SPEC"},
+             "returns_instead_of_raising", "_DEGREES", "_TRANSPOSED", "SPEC"},
     "ex02": {"math", "zlib", "np", "Graded", "Mistake", "Spec", "Symbol", "same_allclose",
              "N_POINTS", "_ranges", "_make_points_at", "_cases", "_rotate_about_at", "_dh_at", "_dh_inverse_at",
              "_fk_at", "_center_at", "_detector", "_graded", "_ORDER", "_SLIDES", "SPEC",
@@ -138,7 +138,7 @@ KEPT = {
              "Outcome", "Value", "short", "PUMA560_STANDARD_DH", "UR5_STANDARD_DH", "_OFFSET_TABLE", "_standard_fk",
              "_test_angles", "compare_tree_rows", "same_chain"},
     "ex04": {"math", "np", "Graded", "Mistake", "Raised", "Spec", "compare_allclose", "compare_pose",
-             "_no_error_when_out_of_range", "_value_instead_of_error", "_DEGREES", "_COZMO", "_SLIDES",
+             "returns_instead_of_raising", "_value_instead_of_error", "_DEGREES", "_COZMO", "_SLIDES",
              "_Q_FIRST", "FOOTPRINT_CORNERS", "_HEIGHTS_PUBLIC", "_BOX_PUBLIC", "SPEC"},
     "ex05": {"math", "np", "Graded", "Mistake", "Outcome", "Spec", "Value", "angles_close", "compare_allclose",
              "same_angles", "short", "planar_fk", "closest_distance", "_rows", "_tol", "SIN_TOL", "_judge_branches",
@@ -163,7 +163,7 @@ KEPT = {
              "_H", "_C15", "_S15", "_RZ05", "_RY180", "_PUBLIC_WIDE", "_GIMBAL", "_RX03", "_RZ3", "_RZM3",
              "_C29", "_S29", "_GOAL_MIX", "_FROM_MIX",
              "_answer", "_judge_rotation_vector", "judge_rotation_vector", "judge_orientation_error", "judge_rpy",
-             "judge_quaternion", "same_up_to_sign", "compare_matrix", "_returns_instead_of_raising",
+             "judge_quaternion", "same_up_to_sign", "compare_matrix", "returns_instead_of_raising",
              "_four_by_four", "_DEGREES", "_SPECIAL", "SPEC"},
 }
 

@@ -416,6 +416,11 @@ def same_angles(expected, got: Value) -> bool:
     return bool(np.all(np.nan_to_num(diff, nan=1.0) < 1e-6))
 
 
+def returns_instead_of_raising(args, expected, got: Value) -> bool:
+    """``Mistake.detect``: the task says raise here (``expected`` is a :class:`Raised`), the answer returned."""
+    return isinstance(expected, Raised) and not got.error
+
+
 def random_rotation(rng) -> np.ndarray:
     """A uniformly random 3x3 rotation from ``rng`` (QR of a Gaussian matrix, signs fixed, determinant +1)."""
     q, r = np.linalg.qr(rng.normal(size=(3, 3)))

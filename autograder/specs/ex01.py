@@ -14,7 +14,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..drawing import as_pose, decode_arg, house_figure, is_planar, short_args, triads_figure  # no matplotlib
-from .base import Graded, Mistake, Outcome, Spec, compare_allclose, compare_pose, random_rotation
+from .base import (Graded, Mistake, Outcome, Spec, compare_allclose, compare_pose, random_rotation,
+                   returns_instead_of_raising)
 
 # ----------------------------------------------------------------------------- inputs
 
@@ -193,11 +194,6 @@ def to_cartesian_no_asarray(v):
     return v[:3] / v[3]          # a list cannot be divided; a (4, 1) column stays a column
 
 
-def _returns_instead_of_raising(args, expected, got):
-    from .base import Raised
-    return isinstance(expected, Raised) and got.error is None
-
-
 def invert_transpose_all(T):
     import numpy as np
     return np.asarray(T, dtype=float).T
@@ -331,7 +327,7 @@ SPEC = Spec(
                       Mistake("no ValueError at w == 0",
                               "a direction (w == 0) has no Cartesian point: raise ValueError instead "
                               "of dividing by zero", to_cartesian_no_check,
-                              detect=_returns_instead_of_raising)],
+                              detect=returns_instead_of_raising)],
         ),
         Graded(
             name="invert_transform", points=2, reference="kinelib.invert_transform",

@@ -35,7 +35,7 @@ import math
 
 import numpy as np
 
-from .base import Graded, Mistake, Raised, Spec, compare_allclose, compare_pose
+from .base import Graded, Mistake, Raised, Spec, compare_allclose, compare_pose, returns_instead_of_raising
 
 # reference/robots.md, "Cozmo": the shoulder's limits are the SDK's lift heights 32 .. 92 mm.
 SHOULDER_LIMITS = (math.asin(-13 / 66), math.asin(47 / 66))
@@ -213,10 +213,6 @@ def lift_angle_arcsin_nan(height):
     import numpy as np
     with np.errstate(invalid="ignore"):
         return float(np.arcsin((height - 45) / 66))
-
-
-def _no_error_when_out_of_range(args, expected, got):
-    return isinstance(expected, Raised) and not got.error
 
 
 def lift_height_degrees(angle):
@@ -484,7 +480,7 @@ SPEC = Spec(
                               detect=_value_instead_of_error),
                       Mistake("NaN from arcsin", "np.arcsin returned NaN (it does when |h − 45| > 66): check "
                               "the range 32 .. 92 mm before the asin and raise ValueError outside it",
-                              lift_angle_arcsin_nan, detect=_no_error_when_out_of_range)],
+                              lift_angle_arcsin_nan, detect=returns_instead_of_raising)],
             off_limits=("kinelib.robots.cozmo_lift_height", "kinelib.ik.cozmo_lift_for_height"),
         ),
         Graded(

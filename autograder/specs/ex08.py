@@ -21,7 +21,8 @@ import math
 
 import numpy as np
 
-from .base import Graded, Mistake, Outcome, Raised, Spec, Value, compare_allclose, random_rotation
+from .base import (Graded, Mistake, Outcome, Raised, Spec, Value, compare_allclose, random_rotation,
+                   returns_instead_of_raising)
 
 # ----------------------------------------------------------------------------- inputs (seeded)
 
@@ -223,10 +224,6 @@ def compare_matrix(args, expected, got: Value) -> Outcome:
     if not isinstance(expected, Raised) and got.array is not None and got.array.shape != (3, 3):
         return Outcome(False, f"shape {got.array.shape}: the task asks for a 3x3 matrix")
     return compare_allclose(args, expected, got)
-
-
-def _returns_instead_of_raising(args, expected, got):
-    return isinstance(expected, Raised) and got.error is None
 
 
 def _four_by_four(args, expected, got):
@@ -644,7 +641,7 @@ SPEC = Spec(
                               "that is the rotation of the conjugate, the inverse", quaternion_transposed),
                       Mistake("no ValueError for the zero quaternion", "the zero quaternion is no rotation: raise "
                               "ValueError instead of dividing by |q| = 0", quaternion_no_zero_check,
-                              detect=_returns_instead_of_raising)],
+                              detect=returns_instead_of_raising)],
         ),
         Graded(
             name="quaternion_slerp", points=3, reference="kinelib.orientation.quaternion_slerp",
