@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from .results import TestResult
-from .specs.base import Outcome, Raised, Symbol, short
+from .specs.base import Outcome, Raised, Symbol, Value, short
 
 __all__ = ["score_function", "describe_args", "match_mistake", "ignores_input"]
 
@@ -82,7 +82,7 @@ def _answer_key(value):
     """What an answer is, for telling whether two answers are the same one (rounded numbers)."""
     if isinstance(value, Raised):
         return ("raises", value.name)
-    if hasattr(value, "error"):   # a Value read at the wire
+    if isinstance(value, Value):   # an answer read at the wire (an expected value is plain data)
         if value.error:
             return ("raises", value.error[0])
         if value.is_none or value.unreadable or value.array is None:

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import codecs
 import errno
+import functools
 import json
 import os
 import re
@@ -214,7 +215,9 @@ _PYTHON_CELL_MAGICS = ("time", "capture", "prun")
 _IPYTHON_SIGNS = re.compile(r"[%!?]|^\s*(>>>|\.\.\.)|^[ \t]", re.MULTILINE)
 
 
+@functools.lru_cache(maxsize=1)
 def _ipython_transformer():
+    """IPython's input transformer, made once (it keeps no state between cells)."""
     try:
         from IPython.core.inputtransformer2 import TransformerManager
     except ImportError as exc:     # a grader installed without its dependencies: never guess

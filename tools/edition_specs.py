@@ -149,7 +149,7 @@ KEPT = {
     "ex06": {"math", "np", "Graded", "Mistake", "Outcome", "Spec", "Value", "angles_close", "compare_allclose",
              "same_angles", "short", "wrap_angle", "NECK_LIMITS", "ARM_LIMITS_DEG", "ARM_JOINTS",
              "_in_arm_limits", "_calliope", "gripper_position", "_pair", "judge_turn_and_drive", "same_pair",
-             "same_turn", "judge_calliope_look_at", "judge_arm", "_PLANAR", "_CLAMP", "SPEC",
+             "same_turn", "judge_calliope_look_at", "judge_arm", "_PLANAR", "_CLAMP", "SPEC", "no_value_outcome",
              # robots.md's numbers, the hints and their detectors, the wrap and clamp the judges use;
              # look_branches is rewritten on kinelib (OVERRIDES)
              "LIFT", "SHOULDER_X", "SHOULDER_Z", "_ASIN", "_DEGREES", "_NAN_HINT",

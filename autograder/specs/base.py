@@ -28,6 +28,7 @@ array (``array``), or ``None`` (the function returned ``None``), or an error
 
 from __future__ import annotations
 
+import json
 import math
 from dataclasses import dataclass, field
 from typing import Any, Callable, Sequence
@@ -35,7 +36,7 @@ from typing import Any, Callable, Sequence
 import numpy as np
 
 # The values that cross the sandbox boundary live in the wire leaf; re-exported here for spec modules.
-from ..wire import Raised, Symbol, Value, short
+from ..wire import Raised, Symbol, Value, encode, short
 
 __all__ = [
     "Spec", "Graded", "Mistake", "Outcome", "Value", "Raised", "Symbol",
@@ -263,10 +264,6 @@ class Spec:
 
 def _distinct(cases: list) -> list:
     """``cases`` without repeats (the first kept): a case drawn twice is neither graded nor listed twice."""
-    import json
-
-    from ..wire import encode
-
     seen, out = set(), []
     for c in cases:
         key = json.dumps(encode(c), sort_keys=True)
@@ -288,8 +285,12 @@ def resolve(dotted: str):
 # --------------------------------------------------------------------------- comparisons
 
 
-def _expected_raises(expected, got: Value) -> Outcome | None:
-    """Handle the cases where something raised; None when both are values."""
+def no_value_outcome(expected, got: Value) -> Outcome | None:
+    """The verdict when either side is not a value (a raise expected or made, ``None``, unreadable).
+
+    None when both are values, for the comparison to go on.  Every judge starts
+    here, so that ``None`` where the task wants ``[]`` gets the same hint everywhere.
+    """
     if isinstance(expected, Raised):
         if got.error and expected.name in got.error:
             return Outcome(True)
@@ -311,7 +312,7 @@ def _is_empty(expected) -> bool:
 
 def compare_allclose(args, expected, got: Value, atol: float = ATOL, rtol: float = RTOL) -> Outcome:
     """Equal shape (after squeezing a column vector) and ``allclose(atol, rtol)``."""
-    early = _expected_raises(expected, got)
+    early = no_value_outcome(expected, got)
     if early is not None:
         return early
     exp = np.asarray(expected, dtype=float)
@@ -343,7 +344,7 @@ def compare_pose(args, expected, got: Value, angle_tol: float = 1e-6, trans_tol:
     ``[0, 0, 0, 1]``.  The feedback gives the angle (degrees) and the
     translation error.
     """
-    early = _expected_raises(expected, got)
+    early = no_value_outcome(expected, got)
     if early is not None:
         return early
     exp = np.asarray(expected, dtype=float)

@@ -182,9 +182,9 @@ def compare_tree_rows(args, expected, got):
     """Rows judged by their forward kinematics: ``chain_fk(rows, [*q, 0])`` is the standard tool frame at each q."""
     from kinelib import chain_fk
 
-    from .base import _expected_raises
+    from .base import no_value_outcome
 
-    early = _expected_raises(expected, got)
+    early = no_value_outcome(expected, got)
     if early is not None:
         return early
     table = [tuple(float(v) for v in row) for row in args[0]]

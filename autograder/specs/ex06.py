@@ -36,7 +36,8 @@ import math
 
 import numpy as np
 
-from .base import Graded, Mistake, Outcome, Spec, Value, angles_close, compare_allclose, same_angles, short, wrap_angle
+from .base import (Graded, Mistake, Outcome, Spec, Value, angles_close, compare_allclose, no_value_outcome, same_angles,
+                   short, wrap_angle)
 
 # Cozmo (reference/robots.md, "Cozmo"): shoulder frame d = 21, r = −39; lift arm r = 66; the
 # shoulder's limits asin(−13/66) .. asin(47/66); head pivot d = 35, r = −10, limits −25° .. 44.5°;
@@ -392,10 +393,9 @@ def judge_calliope_look_at(args, expected, got: Value) -> Outcome:
 
 
 def judge_arm(args, expected, got: Value) -> Outcome:
-    if got.is_none and not expected:
-        return Outcome(False, "got None; where there is no solution the task asks for [] (an empty list), not None")
-    if got.error or got.is_none or got.unreadable or got.array is None:
-        return Outcome(False, f"got {got.describe()}")
+    early = no_value_outcome(expected, got)
+    if early is not None:
+        return early
     arr = got.array
     rows = np.zeros((0, 4)) if arr.size == 0 else (arr.reshape(1, 4) if arr.shape == (4,) else arr)
     if rows.ndim != 2 or rows.shape[1] != 4:
