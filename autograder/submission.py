@@ -211,8 +211,11 @@ def statement_starts(lines) -> list:
 #: Every other cell magic (``%%bash``, ``%%writefile``, ``%%timeit``, whose body runs in a function of
 #: its own, an unknown one) leaves nothing defined in the notebook, so the cell is dropped.
 _PYTHON_CELL_MAGICS = ("time", "capture", "prun")
-#: What can make IPython's reading differ from Python's: magics, shell and help lines, prompts.
-_IPYTHON_SIGNS = re.compile(r"[%!?]|^\s*(>>>|\.\.\.)|^[ \t]", re.MULTILINE)
+#: What can make IPython's reading differ from Python's: magics, shell and help lines, the autocall
+#: escapes (``/f x``, ``,f a b``, ``;f a b``), pasted prompts (``>>>``, ``...``, ``In [3]:``), an indented
+#: first line (IPython dedents the cell).  A cell with none of them is Python as it stands, and the
+#: transformer is not run on it.
+_IPYTHON_SIGNS = re.compile(r"[%!?]|^\s*([,;/]|>>>|\.\.\.|In \[\d*\]:)|\A\n*[ \t]", re.MULTILINE)
 
 
 @functools.lru_cache(maxsize=1)

@@ -276,6 +276,17 @@ def test_magics_and_shell_lines_become_what_ipython_makes_of_them():
     assert submission.to_python("  x = 1\n  y = 2\n") == "x = 1\ny = 2\n"   # IPython dedents a cell
 
 
+@pytest.mark.parametrize("cell, python", [
+    ("In [3]: x = 1\n", "x = 1\n"),                              # a pasted IPython prompt
+    (">>> x = 1\n... y = 2\n", "x = 1\ny = 2\n"),                 # a pasted Python prompt
+    ("/print 1\n", "print(1)\n"),                               # IPython's autocall escapes
+    (",print a b\n", 'print("a", "b")\n'),
+    ("\n  x = 1\n  y = 2\n", "\nx = 1\ny = 2\n"),                # an indented first line, after a blank one
+])
+def test_every_form_ipython_rewrites_is_rewritten(cell, python):
+    assert submission.to_python(cell) == python
+
+
 def test_the_sandbox_shell_runs_percent_time_and_ignores_the_rest():
     from autograder._child import NotebookShell
 
