@@ -41,12 +41,33 @@ import courselab  # noqa: E402  (standard library only: which Python, and Jupyte
 
 # The test command (the README's): library, autograder and exercise tests,
 # then strict nbval over lectures and solutions, lax nbval over the blank exercises.
+STRICT_NBVAL = ["-m", "pytest", "--nbval", "--nbval-sanitize-with", "tests/nbval_sanitize.cfg",
+                "--nbval-current-env", "-p", "no:cacheprovider", "lectures", "solutions"]
 TEST_RUNS = [
     ["-m", "pytest", "tests"],
-    ["-m", "pytest", "--nbval", "--nbval-sanitize-with", "tests/nbval_sanitize.cfg",
-     "--nbval-current-env", "-p", "no:cacheprovider", "lectures", "solutions"],
+    STRICT_NBVAL,
     ["-m", "pytest", "--nbval-lax", "--nbval-current-env", "-p", "no:cacheprovider", "exercises"],
 ]
+# Then the numbers again on another OpenBLAS kernel: no test and no committed output may depend on
+# the last bits of floating point, which another CPU's kernel changes (Prescott is the plainest x86
+# kernel, and differs from the one OpenBLAS picks on any CPU of the last fifteen years).
+OTHER_KERNEL = {"OPENBLAS_CORETYPE": "Prescott"}
+OTHER_KERNEL_RUNS = [
+    ["-m", "pytest", "-p", "no:cacheprovider", "tests/kinelib"],
+    STRICT_NBVAL,
+]
+
+
+def other_kernel_runs(environ) -> list:
+    """The runs to repeat under :data:`OTHER_KERNEL`; none where the environment pins that kernel already.
+
+    (Some machines pin it because older OpenBLAS builds fail on their CPU: then the
+    first runs used it, and no other kernel is safe to choose for them.)
+    """
+    pinned = environ.get("OPENBLAS_CORETYPE", "")
+    if pinned.lower() == OTHER_KERNEL["OPENBLAS_CORETYPE"].lower():
+        return []
+    return OTHER_KERNEL_RUNS
 
 
 def say(msg):
@@ -214,8 +235,14 @@ def main(argv):
         return run([PY, ROOT / "tools" / "release.py", *argv[1:]], cwd=os.getcwd())
     if command == "test":
         status = 0
-        for args in TEST_RUNS:
-            env = dict(os.environ)
+        again = other_kernel_runs(os.environ)
+        if not again:
+            say(f"OPENBLAS_CORETYPE={os.environ['OPENBLAS_CORETYPE']} is set already: no second kernel to compare")
+        for args, kernel in [(a, {}) for a in TEST_RUNS] + [(a, OTHER_KERNEL) for a in again]:
+            env = dict(os.environ, **kernel)
+            if kernel:
+                say(f"again with OPENBLAS_CORETYPE={kernel['OPENBLAS_CORETYPE']} (another BLAS kernel, "
+                    f"other last bits)")
             if (UNPRIVILEGED_VENV / "bin" / "python").exists():
                 env.setdefault("KINEGRADE_UNPRIVILEGED_PYTHON", str(UNPRIVILEGED_VENV / "bin" / "python"))
             if "--nbval" in args or "--nbval-lax" in args:

@@ -115,6 +115,37 @@ def test_course_py_uses_the_running_python_without_building_a_venv(monkeypatch):
     assert course.grade_command(["--seed", "3"])[0] == Path(sys.executable)
 
 
+def run_test_command(monkeypatch, environ):
+    """``course.py test`` with ``environ``, recording each run's pytest arguments and kernel instead of running."""
+    course = load_course()
+    for name in ("setup", "ensure_chromium", "ensure_browser_driver"):
+        monkeypatch.setattr(course, name, lambda: None)
+    monkeypatch.setattr(course.os, "environ", dict(environ))
+    runs = []
+    monkeypatch.setattr(course, "run", lambda cmd, env, **kw: runs.append(
+        ([str(c) for c in cmd[1:]], env.get("OPENBLAS_CORETYPE"))) or 0)
+    assert course.main(["test"]) == 0
+    return runs
+
+
+def test_the_test_command_runs_the_library_and_strict_notebooks_again_on_another_blas_kernel(monkeypatch):
+    """Issue: another CPU's OpenBLAS kernel changed last bits, and a test and a committed output with them."""
+    runs = run_test_command(monkeypatch, {"PATH": os.environ["PATH"]})
+    first = [args for args, kernel in runs if kernel is None]
+    again = [args for args, kernel in runs if kernel == "Prescott"]
+    assert len(first) + len(again) == len(runs)
+    assert any("tests" in args for args in first) and any("exercises" in args for args in first)
+    assert any("tests/kinelib" in args for args in again)
+    strict = [args for args in again if "--nbval" in args]
+    assert strict and {"lectures", "solutions"} <= set(strict[0])
+
+
+def test_a_machine_that_pins_the_plain_kernel_gets_no_second_pass(monkeypatch, capsys):
+    runs = run_test_command(monkeypatch, {"PATH": os.environ["PATH"], "OPENBLAS_CORETYPE": "PRESCOTT"})
+    assert {kernel for _, kernel in runs} == {"PRESCOTT"}      # its own setting, never changed
+    assert "no second kernel" in capsys.readouterr().out
+
+
 def test_lab_command_and_environment():
     cmd = courselab.lab_command("/py", ROOT, "lectures/01_x.ipynb", ["--no-browser"])
     assert cmd[:4] == ["/py", "-m", "jupyter", "lab"] and cmd[-1] == "--no-browser"

@@ -1,6 +1,7 @@
 """One target per solve() call: the rule written out for one configuration (numerical._run_one) against
 the batch rule, forward kinematics and finite differences; the caches that make a call cheap."""
 
+import inspect
 import math
 
 import numpy as np
@@ -128,13 +129,18 @@ def test_single_solves_equal_the_batch_paths_answers(robot, monkeypatch):
     new = [ik.solve(robot, "GripperFrame", p) for p in targets]
     monkeypatch.setattr(numerical._chain(robot, "GripperFrame"), "one_ready", False)
     old = [ik.solve(robot, "GripperFrame", p) for p in targets]
-    restarted = 0
+    restarted, attempts = 0, 1 + inspect.signature(ik.solve).parameters["restarts"].default
     for p, a, b in zip(targets, old, new):
         assert a.success == b.success and b.residual == pytest.approx(a.residual, abs=1e-9)
         assert all(abs(a.q[j] - b.q[j]) <= 1e-9 for j in ARM)
-        # restarts one after another stop at the first success: never more steps than the batch took
-        assert b.iterations <= a.iterations
-        restarted += b.iterations < a.iterations
+        if b.success:  # restarts one after another stop at the first success: never more steps than the batch took
+            assert b.iterations <= a.iterations
+            restarted += b.iterations < a.iterations
+        else:  # both ran every attempt, then settled each to its end (_settle)
+            # A settled attempt sits at a local minimum, where whether a step lowers |e|² is decided by
+            # round-off (so is λ's climb to its cap, and a step under step_tol): another BLAS kernel moves
+            # each attempt's last step by a few. Allow 5 steps for each attempt.
+            assert abs(b.iterations - a.iterations) <= 5 * attempts
         assert inside(robot, b.q)
         reached = robot.position("GripperFrame", b.q, limits="raise")  # independent FK, limits enforced
         assert (np.linalg.norm(reached - p) <= 1e-6) == b.success
