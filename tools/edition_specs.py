@@ -248,7 +248,7 @@ class _Scrub(ast.NodeTransformer):
                 raise SpecError("Graded(...) with positional arguments: use keywords")
             for kw in node.keywords:
                 if kw.arg == "expected":
-                    kw.value = ast.Constant(None)
+                    kw.value = ast.Attribute(ast.Name("_REC", ast.Load()), "recorded_below", ast.Load())
                 elif kw.arg == "generate":
                     kw.value = ast.Attribute(ast.Name("_REC", ast.Load()), "no_hidden_cases", ast.Load())
         elif name == "Spec":

@@ -94,10 +94,14 @@ class Graded:
         The function's name in the submission (its ``__name__``).
     points : float
         Its share of the exercise's score, split evenly over its cases.
-    reference : str
-        The dotted kinelib name of the reference (``"kinelib.rot_z"``).  It is
-        what the grader compares against *and* what the student's code may not
-        call: in the sandbox it is replaced by a tripwire.
+    compare_with : str or None
+        kinelib's version of this very function, dotted (``"kinelib.rot_z"``):
+        the same task with the same contract, whose answers are the expected
+        values (through ``expected`` when that adapts them or computes them
+        independently).  None when kinelib has no such function (ex06's
+        ``lift_angle_for_z``: then ``expected`` is required).  It is always
+        off limits, and the feedback calls it "kinelib's version of this very
+        function".
     generate : callable
         ``generate(rng) -> list of argument tuples`` (the hidden cases), from
         a seeded ``numpy.random.Generator``.
@@ -111,10 +115,12 @@ class Graded:
         :func:`same_allclose`, plain numeric equality).
     mistakes : list of Mistake
     expected : callable, optional
-        ``expected(args) -> value``; defaults to calling the reference.
+        ``expected(*args) -> value``; defaults to calling ``compare_with``.
     off_limits : tuple of str
-        Further dotted kinelib names the student may not call in this
-        exercise (the reference is always off limits).
+        The dotted kinelib names the student may not call in this function:
+        in the sandbox each is replaced by a tripwire.  ``compare_with`` is
+        added first when it is not listed, so after construction this is the
+        complete tuple; the feedback names the one that was called.
     points_at : callable, optional
         For symbolic answers: ``points_at(args) -> list of {symbol: float}``.
         The sandbox substitutes each point into the returned sympy object and
@@ -145,10 +151,10 @@ class Graded:
 
     name: str
     points: float
-    reference: str
     generate: Callable
     public: list
     compare: Callable
+    compare_with: str | None = None
     mistakes: list = field(default_factory=list)
     same: Callable | None = None
     expected: Callable | None = None
@@ -158,6 +164,18 @@ class Graded:
     context: Callable | None = None
     max_elements: int | None = None
     expected_text: Callable | None = None
+
+    def __post_init__(self):
+        if self.compare_with is None and self.expected is None:
+            raise ValueError(f"Graded {self.name!r}: give compare_with (kinelib's version of this function) "
+                             f"or expected (how to compute the expected value)")
+        named = ((self.compare_with,) if self.compare_with else ()) + tuple(self.off_limits)
+        self.off_limits = tuple(dict.fromkeys(named))
+
+    @property
+    def reference(self) -> str:
+        """Deprecated: ``compare_with``, else the first off-limits name (for callers not yet updated)."""
+        return self.compare_with or (self.off_limits[0] if self.off_limits else "")
 
     def describe_expected(self, args, expected) -> str:
         """The feedback's text of the expected outcome of ``args`` (:attr:`expected_text`, else the value)."""
@@ -178,13 +196,9 @@ class Graded:
             size = 16
         return max(64, 8 * size)
 
-    def reference_function(self):
-        """Import and return the kinelib reference (lazily: kinelib loads on first use)."""
-        return resolve(self.reference)
-
     def expected_value(self, args):
-        """The reference's answer for ``args``; a :class:`Raised` when it raises."""
-        fn = self.expected or self.reference_function()
+        """The expected answer for ``args`` (``expected``, else ``compare_with``'s); a :class:`Raised` when it raises."""
+        fn = self.expected or resolve(self.compare_with)  # kinelib loads on first use
         try:
             return fn(*args)
         except (ValueError, ZeroDivisionError, TypeError, KeyError) as exc:

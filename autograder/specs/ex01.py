@@ -262,21 +262,21 @@ SPEC = Spec(
     version="7",
     functions=[
         Graded(
-            name="translate", points=1, reference="kinelib.translate",
+            name="translate", points=1, compare_with="kinelib.translate",
             generate=_offsets, public=[(1.0, 2.0, 3.0), (-10.0, 0.0, 5.5)], compare=compare_pose,
             mistakes=[Mistake("translation in the bottom row",
                               "the translation is in the bottom row (the row-vector form); with "
                               "column vectors dx, dy, dz go in the last column", translate_bottom_row)],
         ),
         Graded(
-            name="rot_x", points=1, reference="kinelib.rot_x",
+            name="rot_x", points=1, compare_with="kinelib.rot_x",
             generate=_angles, public=[(np.pi / 2,), (0.3,)], compare=compare_pose,
             mistakes=[Mistake("transposed rotation", _TRANSPOSED.format(f="rot_x", a="y", b="z"),
                               rot_x_transposed),
                       Mistake("degrees", _DEGREES, rot_x_degrees)],
         ),
         Graded(
-            name="rot_y", points=1, reference="kinelib.rot_y",
+            name="rot_y", points=1, compare_with="kinelib.rot_y",
             generate=_angles, public=[(np.pi / 2,), (0.3,)], compare=compare_pose,
             mistakes=[Mistake("transposed rotation",
                               _TRANSPOSED.format(f="rot_y", a="z", b="x") + " (rot_y is the one "
@@ -284,7 +284,7 @@ SPEC = Spec(
                       Mistake("degrees", _DEGREES, rot_y_degrees)],
         ),
         Graded(
-            name="rot_z", points=1, reference="kinelib.rot_z",
+            name="rot_z", points=1, compare_with="kinelib.rot_z",
             generate=_angles, public=[(np.pi / 2,), (0.3,)], compare=compare_pose,
             mistakes=[Mistake("transposed rotation (slides' form)",
                               _TRANSPOSED.format(f="rot_z", a="x", b="y"),
@@ -295,7 +295,7 @@ SPEC = Spec(
                               "(add the row and column of the identity)", rot_z_3x3)],
         ),
         Graded(
-            name="rotate_about", points=2, reference="kinelib.rotate_about",
+            name="rotate_about", points=2, compare_with="kinelib.rotate_about",
             generate=_rotate_about_cases, public=[((1.0, 0.0, 0.0), np.pi), ((2.0, 3.0, 0.0), 0.5)],
             compare=compare_pose,
             mistakes=[Mistake("multiplication order reversed",
@@ -310,7 +310,7 @@ SPEC = Spec(
                               "slides' form)", rotate_about_slides)],
         ),
         Graded(
-            name="to_cartesian", points=2, reference="kinelib.to_cartesian",
+            name="to_cartesian", points=2, compare_with="kinelib.to_cartesian",
             generate=_homogeneous_cases,
             public=[(np.array([2.0, 4.0, 6.0, 2.0]),), (np.array([[3.0], [6.0], [9.0], [3.0]]),),
                     (np.array([1.0, 0.0, 0.0, 0.0]),), ([3.0, -6.0, 9.0, -3.0],)],
@@ -330,7 +330,7 @@ SPEC = Spec(
                               detect=returns_instead_of_raising)],
         ),
         Graded(
-            name="invert_transform", points=2, reference="kinelib.invert_transform",
+            name="invert_transform", points=2, compare_with="kinelib.invert_transform",
             generate=_pose_cases, public=[(np.array([[0, -1, 0, 1], [1, 0, 0, 2], [0, 0, 1, 3],
                                                      [0, 0, 0, 1.0]]),),
                                           ([[1.0, 0.0, 0.0, 5.0], [0.0, 0.0, -1.0, 0.0], [0.0, 1.0, 0.0, -2.0],

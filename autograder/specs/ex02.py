@@ -340,11 +340,11 @@ def rotation_center_half(dx, dy, theta):
 # ----------------------------------------------------------------------------- the spec
 
 
-def _graded(name, points, reference, names, kinds, hidden_names, numeric, mistakes, off_limits=(),
+def _graded(name, points, compare_with, names, kinds, hidden_names, numeric, mistakes, off_limits=(),
             forbidden_calls=None):
     points_at = _make_points_at(kinds)
     return Graded(
-        name=name, points=points, reference=reference,
+        name=name, points=points, compare_with=compare_with,
         expected=_expected(numeric, points_at),
         generate=lambda rng: _cases(*(f"{n}_{int(rng.integers(100, 1000))}" for n in hidden_names)),
         public=_cases(*names),
@@ -383,7 +383,7 @@ SPEC = Spec(
                   dh_sym_swapped),
                  ("transposed rotations (slides' form)", _SLIDES, dh_sym_slides),
                  ("math.cos on a symbol", FLOAT_ON_SYMBOL, dh_sym_math, _float_on_symbol)]),
-        _graded("dh_inverse_sym", 3, "kinelib.invert_transform", ("d", "theta", "r", "alpha"),
+        _graded("dh_inverse_sym", 3, None, ("d", "theta", "r", "alpha"),
                 ("offset", "angle", "offset", "angle"), ("u", "v", "w", "s"), _dh_inverse_at,
                 [("inverses in the same order", "(ABCD)⁻¹ = D⁻¹C⁻¹B⁻¹A⁻¹: the inverses of the factors "
                   "come in the reverse order, RotX(−α)·TransX(−r)·TransZ(−d)·RotZ(−θ)", dh_inverse_same_order),
@@ -392,13 +392,13 @@ SPEC = Spec(
                  ("translation not rotated", "the inverse translation is −Rᵀ·t, not −t",
                   dh_inverse_translation_negated),
                  ("np.cos on a symbol", FLOAT_ON_SYMBOL, dh_inverse_sym_numpy, _float_on_symbol)],
-                off_limits=("kinelib.dh_matrix",),
+                off_limits=("kinelib.invert_transform", "kinelib.dh_matrix"),
                 forbidden_calls={f"sympy.matrices.matrixbase.MatrixBase.{name}":
                                  "a general inverse works but teaches nothing: use the structure of a rigid "
                                  "transform, [[Rᵀ, −Rᵀ·t], [0, 1]]"
                                  for name in ("inv", "inverse_ADJ", "inverse_LU", "inverse_GE", "inverse_CH",
                                               "inverse_LDL", "inverse_QR", "inverse_BLOCK")}),
-        _graded("fk_2link_sym", 2, "kinelib.robots.planar_arm", ("theta0", "theta1", "L1", "L2"),
+        _graded("fk_2link_sym", 2, None, ("theta0", "theta1", "L1", "L2"),
                 ("angle", "angle", "length", "length"), ("a0", "a1", "l1", "l2"), _fk_at,
                 [("second angle absolute", "θ1 is measured from the first link: the second link points "
                   "at θ0 + θ1", fk_2link_sym_absolute),
@@ -409,13 +409,14 @@ SPEC = Spec(
                   "its first two entries, as the 2×1 Matrix [x, y]", fk_2link_sym_homogeneous),
                  ("math.cos on a symbol", FLOAT_ON_SYMBOL, fk_2link_sym_math, _float_on_symbol),
                  ("other symbols than the arguments", "your answer is built from the notebook's own symbols, not from the function's arguments: the grader calls it with other symbols too; use the arguments", fk_2link_sym_globals, _leftover_symbols)],
-                ),
-        _graded("rotation_center_sym", 3, "kinelib.rotate_about", ("dx", "dy", "theta"),
+                off_limits=("kinelib.robots.planar_arm",)),
+        _graded("rotation_center_sym", 3, None, ("dx", "dy", "theta"),
                 ("offset", "offset", "turn"), ("m", "n", "t"), _center_at,
                 [("transposed rotation (slides' form)", _SLIDES, rotation_center_slides),
                  ("multiplication order reversed", _ORDER + ": M = Translate(d)·RotZ(θ) rotates first",
                   rotation_center_order),
                  ("half the translation", "the centre is not d/2: solve M·c = c", rotation_center_half),
-                 ("math.cos on a symbol", FLOAT_ON_SYMBOL, rotation_center_math, _float_on_symbol)]),
+                 ("math.cos on a symbol", FLOAT_ON_SYMBOL, rotation_center_math, _float_on_symbol)],
+                off_limits=("kinelib.rotate_about",)),
     ],
 )

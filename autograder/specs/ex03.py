@@ -418,7 +418,7 @@ SPEC = Spec(
     version="4",
     functions=[
         Graded(
-            name="dh_matrix", points=3, reference="kinelib.dh_matrix",
+            name="dh_matrix", points=3, compare_with="kinelib.dh_matrix",
             generate=_dh_cases, public=[(0.0, np.pi / 2, 10.0, 0.0), (5.0, 0.3, 2.0, np.pi / 2)],
             compare=compare_pose,
             mistakes=[Mistake("multiplication order reversed",
@@ -433,7 +433,7 @@ SPEC = Spec(
                       Mistake("degrees", "you used degrees: θ and α are radians", dh_matrix_degrees)],
         ),
         Graded(
-            name="chain_fk", points=3, reference="kinelib.chain_fk",
+            name="chain_fk", points=3, compare_with="kinelib.chain_fk",
             generate=_chain_cases,
             public=[([(0.0, 0.0, 0.0, 0.0), (0.0, 0.0, 10.0, 0.0)], [np.pi / 2, 0.0]),
                     ([(5.0, 0.0, 10.0, np.pi / 2), (0.0, 0.0, 8.0, 0.0)], [0.3, -0.4])],
@@ -449,7 +449,7 @@ SPEC = Spec(
                               "(leftmost), the tip's last", chain_fk_reversed)],
         ),
         Graded(
-            name="frame_to_frame", points=4, reference="kinelib.frame_to_frame",
+            name="frame_to_frame", points=4, compare_with="kinelib.frame_to_frame",
             generate=_tree_cases,
             public=_public_frame_cases(),
             compare=compare_pose,
@@ -474,7 +474,7 @@ SPEC = Spec(
             context=_tree_context,
         ),
         Graded(
-            name="standard_to_tree", points=3, reference="kinelib.standard_to_tree",
+            name="standard_to_tree", points=3, compare_with="kinelib.standard_to_tree",
             generate=_standard_cases,
             public=[([tuple(r) for r in PUMA560_STANDARD_DH],), ([tuple(r) for r in UR5_STANDARD_DH],),
                     (_OFFSET_TABLE,)],

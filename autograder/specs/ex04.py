@@ -459,7 +459,7 @@ SPEC = Spec(
     version="3",
     functions=[
         Graded(
-            name="lift_angle", points=1, reference="kinelib.robots.cozmo_lift_angle",
+            name="lift_angle", points=1, compare_with="kinelib.robots.cozmo_lift_angle",
             expected=lambda h: (Raised("ValueError") if not 32 <= h <= 92 else math.asin((h - 45) / 66)),
             generate=_heights, public=_HEIGHTS_PUBLIC, compare=compare_allclose,
             mistakes=[Mistake("degrees", "you returned degrees: angles are radians (math.asin already "
@@ -484,7 +484,7 @@ SPEC = Spec(
             off_limits=("kinelib.robots.cozmo_lift_height", "kinelib.ik.cozmo_lift_for_height"),
         ),
         Graded(
-            name="lift_height", points=1, reference="kinelib.robots.cozmo_lift_height",
+            name="lift_height", points=1, compare_with="kinelib.robots.cozmo_lift_height",
             expected=lambda q: 45 + 66 * math.sin(q),
             generate=_shoulders, public=[(0.0,), (0.5,), (-0.1,)], compare=compare_allclose,
             mistakes=[Mistake("degrees", _DEGREES, lift_height_degrees),
@@ -497,7 +497,7 @@ SPEC = Spec(
                               "another number (robots.md: the sources differ by 24 mm)", lift_height_pivot_21)],
         ),
         Graded(
-            name="lift_attach_in_cor", points=3, reference=_COZMO,
+            name="lift_attach_in_cor", points=3,
             expected=expected_lift_attach_in_cor,
             generate=_shoulders, public=[(0.0,), (math.radians(30),), (-0.15,)], compare=compare_pose,
             mistakes=[Mistake("base frame, not cor", "this is the pose in the base frame: the last step "
@@ -528,10 +528,10 @@ SPEC = Spec(
                               "angle: the shoulder joint turns its link frame by RotZ(shoulder) after its DH "
                               "matrix (and lift_attach by RotZ(−shoulder) after its own)",
                               lift_attach_shoulder_not_applied)],
-            off_limits=("kinelib.ik.cozmo_approach",),
+            off_limits=(_COZMO, "kinelib.ik.cozmo_approach"),
         ),
         Graded(
-            name="camera_in_base", points=3, reference=_COZMO,
+            name="camera_in_base", points=3,
             expected=expected_camera_in_base,
             generate=_heads, public=[(0.0,), (0.3,), (-0.4,)], compare=compare_pose,
             mistakes=[Mistake("base into camera", "this maps base coordinates into the camera frame, "
@@ -560,10 +560,10 @@ SPEC = Spec(
                               camera_offsets_swapped),
                       Mistake("head offset sign", "the head joint is 10 mm *behind* the base origin: its r "
                               "is −10 (and its d 35)", camera_head_r_sign)],
-            off_limits=("kinelib.ik.cozmo_head_look_at",),
+            off_limits=(_COZMO, "kinelib.ik.cozmo_head_look_at"),
         ),
         Graded(
-            name="bounding_box", points=3, reference=_COZMO,
+            name="bounding_box", points=3,
             expected=expected_bounding_box,
             generate=_box_cases, public=_BOX_PUBLIC, compare=compare_allclose,
             mistakes=[Mistake("points not transformed", "each part's points are in its own frame: map "
@@ -586,6 +586,7 @@ SPEC = Spec(
                               bounding_box_lift_attach_as_shoulder),
                       Mistake("box transposed", "return a 2x3 array: the first row is the minimum corner "
                               "(xmin, ymin, zmin), the second the maximum corner", bounding_box_transposed)],
+            off_limits=(_COZMO,),
         ),
     ],
 )

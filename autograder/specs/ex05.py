@@ -712,7 +712,7 @@ SPEC = Spec(
     n_hidden=10,
     functions=[
         Graded(
-            name="fk_2link", points=2, reference="kinelib.ik.planar_fk",
+            name="fk_2link", points=2, compare_with="kinelib.ik.planar_fk",
             expected=lambda t0, t1, L1, L2: tuple(_ik("planar_fk")([t0, t1], [L1, L2])),
             generate=_fk_cases, public=[(0.0, np.pi / 2, 10.0, 7.0), (np.pi / 4, -np.pi / 4, 8.0, 8.0)],
             compare=compare_allclose,
@@ -723,7 +723,7 @@ SPEC = Spec(
                               fk_2link_sin_cos_swapped)],
         ),
         Graded(
-            name="ik_1link", points=2, reference="kinelib.ik.one_link",
+            name="ik_1link", points=2, compare_with="kinelib.ik.one_link",
             expected=lambda x, y, L1: float(_ik("one_link")(x, y, L1)),
             generate=_one_link_cases, public=[(0.0, 10.0, 10.0), (-3.0, -3.0, 10.0)],
             compare=judge_one_link, same=lambda e, g: judge_one_link(None, e, g).ok,
@@ -734,7 +734,7 @@ SPEC = Spec(
                       Mistake("degrees", "you returned degrees: the angles are radians", ik_1link_degrees)],
         ),
         Graded(
-            name="ik_2link", points=4, reference="kinelib.ik.two_link",
+            name="ik_2link", points=4, compare_with="kinelib.ik.two_link",
             expected=lambda x, y, L1, L2: [tuple(map(float, s)) for s in _ik("two_link")(x, y, L1, L2)],
             generate=_two_link_cases,
             public=[(10.0, 7.0, 10.0, 7.0), (17.0, 0.0, 10.0, 7.0), (30.0, 0.0, 10.0, 7.0),
@@ -763,7 +763,7 @@ SPEC = Spec(
                               "return []", ik_2link_clip_everything)],
         ),
         Graded(
-            name="ik_2link_closest", points=3, reference="kinelib.ik.two_link_closest",
+            name="ik_2link_closest", points=3, compare_with="kinelib.ik.two_link_closest",
             expected=lambda x, y, L1, L2: tuple(map(float, _ik("two_link_closest")(x, y, L1, L2))),
             generate=_closest_cases,
             public=[(10.0, 7.0, 10.0, 7.0), (40.0, 0.0, 10.0, 7.0), (1.0, 1.0, 12.0, 5.0),
@@ -786,7 +786,7 @@ SPEC = Spec(
                               detect=_fails_at_base)],
         ),
         Graded(
-            name="ik_3link", points=4, reference="kinelib.ik.three_link",
+            name="ik_3link", points=4, compare_with="kinelib.ik.three_link",
             expected=lambda *a: [tuple(map(float, s)) for s in _ik("three_link")(*a)],
             generate=_three_link_cases,
             public=[(13.0, 7.0, 0.0, 10.0, 7.0, 3.0), (0.0, 20.0, np.pi / 2, 10.0, 7.0, 3.0),

@@ -749,7 +749,7 @@ SPEC = Spec(
     n_hidden=12,
     functions=[
         Graded(
-            name="lift_angle_for_z", points=2, reference="kinelib.ik.cozmo_approach",
+            name="lift_angle_for_z", points=2,
             expected=expected_lift_angle_for_z,
             generate=_z_cases, public=[(21.0,), (54.0,), (200.0,)], compare=compare_allclose,
             mistakes=[Mistake("asin of a number beyond ±1 (no clamp before asin)", _ASIN,
@@ -760,10 +760,10 @@ SPEC = Spec(
                               "(the SDK's formula uses 45 mm, another reference point): q = asin((z − 21) / 66)",
                               lift_angle_for_z_sdk),
                       Mistake("degrees", _DEGREES, lift_angle_for_z_degrees)],
-            off_limits=("kinelib.robots.cozmo_lift_angle", "kinelib.ik.cozmo_lift_for_height"),
+            off_limits=("kinelib.ik.cozmo_approach", "kinelib.robots.cozmo_lift_angle", "kinelib.ik.cozmo_lift_for_height"),
         ),
         Graded(
-            name="head_angle_to_look_at", points=3, reference="kinelib.ik.cozmo_head_look_at",
+            name="head_angle_to_look_at", points=3, compare_with="kinelib.ik.cozmo_head_look_at",
             expected=expected_head_angle,
             generate=_look_cases, public=[(100.0, 27.5), (200.0, 100.0), (60.0, 200.0)],
             compare=compare_allclose,
@@ -783,7 +783,7 @@ SPEC = Spec(
                       Mistake("degrees", _DEGREES, head_degrees)],
         ),
         Graded(
-            name="turn_and_drive", points=3, reference="kinelib.ik.cozmo_approach",
+            name="turn_and_drive", points=3,
             expected=expected_turn_and_drive,
             generate=_turn_cases, public=[(27.0, 0.0, 0.0), (-19.0, 100.0, 0.0), (60.0, 80.0, 0.3)],
             compare=judge_turn_and_drive, same=same_turn,
@@ -800,9 +800,10 @@ SPEC = Spec(
                       Mistake("shoulder ahead of the base origin (+39)", "the shoulder is 39 mm *behind* the "
                               "base origin: ℓ = −39 + 66·cos(shoulder)", turn_shoulder_ahead),
                       Mistake("degrees", _DEGREES, turn_degrees)],
+            off_limits=("kinelib.ik.cozmo_approach",),
         ),
         Graded(
-            name="calliope_look_at", points=3, reference="kinelib.ik.calliope_look_at",
+            name="calliope_look_at", points=3, compare_with="kinelib.ik.calliope_look_at",
             expected=expected_calliope_look_at,
             generate=_calliope_look_cases,
             public=[(1000.0, 0.0, 733.085), (500.0, 300.0, 200.0), (-600.0, -50.0, 1400.0),
@@ -833,7 +834,7 @@ SPEC = Spec(
             off_limits=("kinelib.ik.solve",),
         ),
         Graded(
-            name="calliope_arm_ik", points=5, reference="kinelib.ik.calliope_arm",
+            name="calliope_arm_ik", points=5, compare_with="kinelib.ik.calliope_arm",
             expected=expected_arm,
             generate=_arm_cases,
             public=[(523.685, 72.165, 50.98, -0.7), (300.0, -150.0, 60.0, -math.pi / 2), (900.0, 200.0, 100.0, 0.0)],

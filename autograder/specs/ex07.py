@@ -455,7 +455,7 @@ SPEC = Spec(
     n_hidden=10,
     functions=[
         Graded(
-            name="jacobian_2link", points=2, reference="kinelib.ik.jacobian",
+            name="jacobian_2link", points=2,
             expected=expected_jacobian,
             generate=_jacobian_cases, public=[(0.0, 0.0, 10.0, 7.0), (0.5, 1.0, 10.0, 7.0)],
             compare=compare_allclose,
@@ -467,9 +467,10 @@ SPEC = Spec(
                               jacobian_sign),
                       Mistake("first column misses link 2", "turning joint 0 moves the whole arm: "
                               "∂x/∂θ0 = −L1 sin θ0 − L2 sin(θ0 + θ1)", jacobian_first_link_only)],
+            off_limits=("kinelib.ik.jacobian",),
         ),
         Graded(
-            name="gradient_descent_ik", points=3, reference="kinelib.ik.solve",
+            name="gradient_descent_ik", points=3,
             expected=expected_gradient_descent,
             generate=_gd_cases,
             public=[([0.0, 0.0], [10.0, 7.0], 10.0, 7.0, 0.003, 1), ([0.3, 0.3], [-6.0, 9.0], 10.0, 7.0, 0.002, 20)],
@@ -484,10 +485,10 @@ SPEC = Spec(
                       Mistake("Jacobian computed once", "recompute J at every step: it changes with θ",
                               gd_jacobian_once),
                       Mistake("a column vector", _SHAPE, gd_column, detect=_flat_but_same)],
-            off_limits=_NUMERICAL[:1] + _ANALYTIC,
+            off_limits=_NUMERICAL[::-1] + _ANALYTIC,
         ),
         Graded(
-            name="dls_step", points=3, reference="kinelib.ik.solve",
+            name="dls_step", points=3,
             expected=expected_dls,
             generate=_dls_cases,
             public=[([0.0, 0.0], [10.0, 7.0], 10.0, 7.0, 1.0), ([0.3, 1.2], [-6.0, 9.0], 10.0, 7.0, 2.0)],
@@ -501,10 +502,10 @@ SPEC = Spec(
                               "which fails where J is singular (the stretched arm): add λ²I to JᵀJ, "
                               "with λ = damping", dls_undamped, detect=_undamped),
                       Mistake("a column vector", _SHAPE, dls_column, detect=_flat_but_same)],
-            off_limits=_NUMERICAL[:1],
+            off_limits=_NUMERICAL[::-1],
         ),
         Graded(
-            name="ik_lm", points=4, reference="kinelib.ik.solve",
+            name="ik_lm", points=4,
             expected=best_distance,
             generate=_lm_cases,
             public=[(0.0, 12.0, [10.0, 7.0, 4.0], [(-1.5, 1.5)] * 3),
@@ -520,7 +521,7 @@ SPEC = Spec(
                               "limit or in a local minimum): restart from several random configurations "
                               "inside the limits and keep the best", ik_lm_no_restarts,
                               detect=_inside_but_short)],
-            off_limits=_NUMERICAL[:1] + _ANALYTIC,
+            off_limits=_NUMERICAL[::-1] + _ANALYTIC,
         ),
     ],
 )

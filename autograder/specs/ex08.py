@@ -573,7 +573,7 @@ SPEC = Spec(
     version="1",
     functions=[
         Graded(
-            name="matrix_from_axis_angle", points=3, reference="kinelib.orientation.matrix_from_axis_angle",
+            name="matrix_from_axis_angle", points=3, compare_with="kinelib.orientation.matrix_from_axis_angle",
             generate=_axis_angle_cases, public=[((0.0, 0.0, 1.0), math.pi / 2), ((1.0, 1.0, 0.0), 0.5)],
             compare=compare_matrix, off_limits=("kinelib.orientation.matrix_from_rotation_vector",),
             mistakes=[Mistake("axis not normalised", "normalise the axis first: Rodrigues' formula needs a unit "
@@ -589,7 +589,7 @@ SPEC = Spec(
                               axis_angle_4x4, detect=_four_by_four)],
         ),
         Graded(
-            name="rotation_vector_from_matrix", points=3, reference="kinelib.orientation.rotation_vector_from_matrix",
+            name="rotation_vector_from_matrix", points=3, compare_with="kinelib.orientation.rotation_vector_from_matrix",
             generate=_rotation_cases, public=[(_RZ05,), (_RY180,), (_PUBLIC_WIDE,), (np.eye(3),)],
             compare=judge_rotation_vector, off_limits=("kinelib.orientation.axis_angle_from_matrix",),
             mistakes=[Mistake("sign flipped", "your ω turns the other way: sin θ·a = ½·vee(R − Rᵀ) = "
@@ -601,7 +601,7 @@ SPEC = Spec(
                               "(θ from cos θ = (trace R − 1)/2)", rotvec_sin_times_axis)],
         ),
         Graded(
-            name="matrix_from_rpy", points=2, reference="kinelib.orientation.matrix_from_rpy",
+            name="matrix_from_rpy", points=2, compare_with="kinelib.orientation.matrix_from_rpy",
             generate=_rpy_cases, public=[(0.1, 0.2, 0.3), (math.pi / 2, 0.0, math.pi / 2)],
             compare=compare_matrix,
             mistakes=[Mistake("RPY order reversed", "the order is reversed: roll-pitch-yaw is "
@@ -614,7 +614,7 @@ SPEC = Spec(
                       Mistake("degrees", _DEGREES, rpy_degrees)],
         ),
         Graded(
-            name="rpy_from_matrix", points=3, reference="kinelib.orientation.rpy_from_matrix",
+            name="rpy_from_matrix", points=3, compare_with="kinelib.orientation.rpy_from_matrix",
             generate=_rpy_from_matrix_cases, public=[(_RX03 @ _RZ05,), (_GIMBAL,), (_RY180,)],
             compare=judge_rpy,
             mistakes=[Mistake("no gimbal-lock case", "at pitch = ±90° the entries R₀₀, R₁₀, R₂₁, R₂₂ are all 0 and "
@@ -628,7 +628,7 @@ SPEC = Spec(
                       Mistake("degrees", "you returned degrees: return radians", rpy_from_matrix_degrees)],
         ),
         Graded(
-            name="matrix_from_quaternion", points=2, reference="kinelib.orientation.matrix_from_quaternion",
+            name="matrix_from_quaternion", points=2, compare_with="kinelib.orientation.matrix_from_quaternion",
             generate=_quaternion_cases,
             public=[((_H, 0.0, 0.0, _H),), ((1.0, 1.0, 1.0, 1.0),), ((0.0, 0.0, 0.0, 0.0),)],
             compare=compare_matrix,
@@ -644,7 +644,7 @@ SPEC = Spec(
                               detect=returns_instead_of_raising)],
         ),
         Graded(
-            name="quaternion_slerp", points=3, reference="kinelib.orientation.quaternion_slerp",
+            name="quaternion_slerp", points=3, compare_with="kinelib.orientation.quaternion_slerp",
             generate=_slerp_cases,
             public=[((1.0, 0.0, 0.0, 0.0), (_H, 0.0, 0.0, _H), 0.5),
                     ((1.0, 0.0, 0.0, 0.0), (-math.cos(1.2), 0.0, -math.sin(1.2), 0.0), 0.25),
@@ -661,7 +661,7 @@ SPEC = Spec(
                               "sin((1 − t)Ω)", slerp_weights_swapped)],
         ),
         Graded(
-            name="orientation_error", points=4, reference="kinelib.orientation.orientation_error",
+            name="orientation_error", points=4, compare_with="kinelib.orientation.orientation_error",
             generate=_error_cases,
             public=[(_RZ05 @ _RX03, _RX03), (_RZ3, _RZM3), (_GOAL_MIX, _FROM_MIX), (_RY180 @ _RX03, _RX03)],
             compare=judge_orientation_error, off_limits=("kinelib.ik.rotation_error",),

@@ -77,7 +77,7 @@ def test_a_right_answer_that_happens_to_repeat_keeps_its_points():
     """Two of three questions share an answer, and the student gets all three right: full marks."""
     from autograder.specs.base import Graded, compare_allclose
 
-    g = Graded(name="f", points=3, reference="kinelib.rot_z", generate=lambda rng: [], public=[],
+    g = Graded(name="f", points=3, compare_with="kinelib.rot_z", generate=lambda rng: [], public=[],
                compare=compare_allclose)
     cases = [_case(1.0, 1.0), _case(1.0, 1.0), _case(2.0, 2.0)]
     assert score_function(g, cases, 0).score == 3
@@ -89,7 +89,7 @@ def test_a_right_answer_that_happens_to_repeat_keeps_its_points():
 def test_a_case_drawn_twice_is_graded_once():
     from autograder.specs.base import Graded, compare_allclose
 
-    g = Graded(name="f", points=1, reference="kinelib.rot_z", public=[(0.5,), (np.array([1.0, 2.0]),)],
+    g = Graded(name="f", points=1, compare_with="kinelib.rot_z", public=[(0.5,), (np.array([1.0, 2.0]),)],
                generate=lambda rng: [(0.5,), (np.array([1.0, 2.0]),), (0.25,), (0.25,)], compare=compare_allclose)
     spec = Spec(exercise="ex99", title="t", version="1", functions=[g])
     assert [a[0] if np.ndim(a[0]) == 0 else tuple(a[0]) for a in spec.cases(0)["f"]] == [0.5, (1.0, 2.0), 0.25]

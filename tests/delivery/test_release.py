@@ -149,7 +149,7 @@ def test_edition_specs_keep_no_answer(edition):
         for call in (n for n in ast.walk(tree) if isinstance(n, ast.Call)):
             for kw in call.keywords:
                 if kw.arg == "expected":
-                    assert isinstance(kw.value, ast.Constant) and kw.value.value is None, exercise
+                    assert ast.unparse(kw.value) == "_REC.recorded_below", exercise  # a placeholder, no code
     # the answers found in the instructor's modules are gone
     for exercise, names in {"ex05": ["fallback_two_link", "fallback_three_link", "_ik", "_two_link_branch"],
                             "ex06": ["expected_arm", "expected_head_angle", "_arm_variant"],

@@ -168,3 +168,38 @@ def test_hidden_cases_are_seeded(exercise):
     spec = specs.load(exercise)
     a, b, c = (json.dumps(wire.encode(spec.cases(s))) for s in (0, 0, 1))
     assert a == b and a != c
+
+
+# ----------------------------------------------------------------------------- what Graded says apart
+
+
+def test_a_graded_function_needs_kinelibs_version_or_an_expected_rule():
+    from autograder.specs.base import Graded, compare_allclose
+
+    with pytest.raises(ValueError, match="'f': give compare_with"):
+        Graded(name="f", points=1, generate=lambda rng: [], public=[], compare=compare_allclose)
+
+
+def test_compare_with_is_always_off_limits_and_named_once():
+    from autograder.specs.base import Graded, compare_allclose
+
+    g = Graded(name="f", points=1, generate=lambda rng: [], public=[], compare=compare_allclose,
+               compare_with="kinelib.rot_z", off_limits=("kinelib.rot_x", "kinelib.rot_z"))
+    assert g.off_limits == ("kinelib.rot_z", "kinelib.rot_x")
+
+
+@pytest.mark.parametrize("exercise", specs.available())
+def test_every_off_limits_name_is_a_kinelib_function(exercise):
+    """A tripwire on a name that does not resolve would guard nothing (a typo, a renamed function)."""
+    from autograder.specs.base import resolve
+
+    for g in specs.load(exercise).functions:
+        assert g.off_limits, f"{g.name}: nothing of kinelib's is off limits"
+        for dotted in g.off_limits:
+            assert dotted.startswith("kinelib.") and callable(resolve(dotted)), (g.name, dotted)
+
+
+def test_ex06_lift_angle_for_z_is_not_compared_with_cozmo_approach():
+    """Issue 17: cozmo_approach's lift formula has another pivot; it is off limits, not the reference."""
+    g = specs.load("ex06").function("lift_angle_for_z")
+    assert g.compare_with is None and "kinelib.ik.cozmo_approach" in g.off_limits

@@ -137,6 +137,11 @@ class Recorded:
         return [decode(case) for case in self._public[graded]]
 
     @staticmethod
+    def recorded_below(*args):
+        """``Graded.expected`` until :meth:`freeze` puts the recorded values in its place."""
+        raise RuntimeError("the recorded expected values were not applied (Recorded.freeze)")
+
+    @staticmethod
     def no_hidden_cases(rng):
         """``Graded.generate`` of the edition: no hidden cases."""
         return []
