@@ -1,8 +1,10 @@
-"""Exercise specifications, one module per exercise: ``exNN.py`` defining ``SPEC``.
+"""Exercise specifications, one package per exercise: ``exNN/`` whose ``__init__.py`` defines ``SPEC``.
 
-Adding an exercise is dropping in one file (see ``autograder/README.md``,
-"Adding a spec module"): the registry below finds every module whose name is
-``ex`` followed by two digits, so nothing else needs to change.
+Adding an exercise is dropping in one package (see ``autograder/specs/README.md``): ``exNN/__init__.py``
+(the :class:`~autograder.specs.base.Spec`), ``exNN/public.py`` (what a student may read) and
+``exNN/answers.py`` (what only the grader knows).  The registry below finds every package, or
+module ``exNN.py`` (the older layout, while exercises move to packages), whose name is ``ex``
+followed by two digits, so nothing else needs to change.
 """
 
 from __future__ import annotations
@@ -17,8 +19,8 @@ _ID = re.compile(r"^ex\d\d$")
 
 
 def available() -> list[str]:
-    """The exercise ids that have a spec module, sorted."""
-    return sorted(m.name for m in pkgutil.iter_modules(__path__) if _ID.match(m.name))
+    """The exercise ids that have a spec (package ``exNN/`` or module ``exNN.py``), sorted."""
+    return sorted({m.name for m in pkgutil.iter_modules(__path__) if _ID.match(m.name)})
 
 
 def load(exercise: str) -> Spec:
@@ -27,11 +29,11 @@ def load(exercise: str) -> Spec:
     Raises
     ------
     KeyError
-        When there is no spec module for that id.
+        When there is no spec for that id.
     """
     if not _ID.match(exercise or "") or exercise not in available():
         raise KeyError(exercise)
     spec = importlib.import_module(f"{__name__}.{exercise}").SPEC
     if spec.exercise != exercise:
-        raise ValueError(f"specs/{exercise}.py defines SPEC for {spec.exercise!r}")
+        raise ValueError(f"specs/{exercise} defines SPEC for {spec.exercise!r}")
     return spec

@@ -1,9 +1,11 @@
 """The building blocks of an exercise specification.
 
-A spec module (``autograder/specs/exNN.py``) defines one module-level name,
-``SPEC``, a :class:`Spec`.  Everything in this file runs in the *grader*
-(trusted) process; none of it is ever given student objects, only the plain
-data (floats, nested lists, strings) that came back from the sandbox.
+A spec package (``autograder/specs/exNN/``, see ``specs/README.md``) defines one name in its
+``__init__.py``, ``SPEC``, a :class:`Spec`, built from its ``public.py`` (cases, judges, hints)
+and its ``answers.py`` (hidden cases, expected values, wrong versions, pictures).  Everything in
+this file runs in the *grader* (trusted) process, or in the student's kernel for ``check()``;
+none of it is ever given student objects, only the plain data (floats, nested lists, strings)
+that came back from the sandbox.
 
 The pieces
 ----------
@@ -13,7 +15,11 @@ The pieces
 :class:`Mistake`
     A known wrong version, as executable code (``wrong``), with a name and a
     hint.  The grader runs ``wrong`` on the failing inputs; when it reproduces
-    what the student returned, the feedback names the mistake.
+    what the student returned, the feedback names the mistake.  Spec packages
+    build them with :func:`join_mistakes` (public.py's hints, answers.py's
+    :class:`WrongVersions`).
+:func:`wrong_source`
+    A wrong version as a pasteable submission chunk (the tests' and tools' one way).
 :class:`Outcome`
     What one comparison concluded: ``ok`` and a short ``detail``.
 
@@ -40,6 +46,7 @@ from ..wire import Raised, Symbol, Value, encode, short
 
 __all__ = [
     "Spec", "Graded", "Mistake", "Outcome", "Value", "Raised", "Symbol",
+    "WrongVersions", "join_mistakes", "wrong_source", "numbers_at_points", "random_rotation", "random_pose",
     "compare_allclose", "compare_pose", "same_allclose", "wrap_angle", "short",
     "compare_symbolic", "symbolic_expected_text", "numeric_function_on_symbol", "FLOAT_ON_SYMBOL",
 ]
@@ -69,9 +76,9 @@ class Mistake:
         The sentence the student reads, e.g. ``"your rot_z is the transpose
         of the active rotation (the slides' form)"``.
     wrong : callable
-        The wrong version, self-contained (imports inside, numpy and math
-        only): the tests paste its source into a submission, and the grader
-        calls it on the failing inputs to recognise the mistake.
+        The wrong version, self-contained within its module (answers.py):
+        the tests paste it into a submission (:func:`wrong_source`), and the
+        grader calls it on the failing inputs to recognise the mistake.
     detect : callable, optional
         ``detect(args, expected, got) -> bool`` for mistakes that are easier to
         recognise by a property than by re-running ``wrong`` (e.g. "only one
@@ -82,6 +89,61 @@ class Mistake:
     hint: str
     wrong: Callable
     detect: Callable | None = None
+
+
+class WrongVersions(dict):
+    """answers.py's wrong versions: ``{(graded function, mistake name): function}``, filled by decorating.
+
+    ::
+
+        WRONG = WrongVersions()
+
+        @WRONG("rot_x", "degrees")
+        def rot_x_degrees(theta):
+            ...
+
+    A function may be registered under several keys (decorators stacked).  The
+    mistake's name is the one of its hint in public.py (:func:`join_mistakes`).
+    """
+
+    def __call__(self, function: str, mistake: str):
+        def register(fn):
+            key = (function, mistake)
+            if key in self:
+                raise ValueError(f"two wrong versions of {function} named {mistake!r}")
+            self[key] = fn
+            return fn
+        return register
+
+
+def join_mistakes(hints: dict, wrong) -> dict:
+    """``{graded function: [Mistake, ...]}``: public.py's hints joined with answers.py's wrong versions.
+
+    ``hints`` is ``{function: [(mistake name, hint text[, detect]), ...]}`` (the order is the order in
+    which the grader tries them); ``wrong`` maps ``(function, mistake name)`` to the wrong version.
+
+    Raises
+    ------
+    ValueError
+        When a hint has no wrong version or a wrong version has no hint.
+    """
+    out, problems = {}, []
+    for function, listed in hints.items():
+        out[function] = []
+        for entry in listed:
+            name, hint, *rest = entry
+            if len(rest) > 1:
+                problems.append(f"{function}: hint {name!r} has more than (name, hint, detect)")
+            if (function, name) not in wrong:
+                problems.append(f"{function}: hint {name!r} has no wrong version")
+                continue
+            out[function].append(Mistake(name, hint, wrong[(function, name)], detect=rest[0] if rest else None))
+    named = {(f, entry[0]) for f, listed in hints.items() for entry in listed}
+    problems += [f"{f}: wrong version {n!r} ({getattr(wrong[(f, n)], '__name__', '?')}) has no hint"
+                 for f, n in wrong if (f, n) not in named]
+    if problems:
+        raise ValueError("; ".join(problems))
+    return out
 
 
 @dataclass
@@ -445,6 +507,14 @@ def random_rotation(rng) -> np.ndarray:
     return q
 
 
+def random_pose(rng, reach: float = 100.0) -> np.ndarray:
+    """A random 4x4 rigid transform from ``rng``: :func:`random_rotation`, then a translation in ±``reach``."""
+    T = np.eye(4)
+    T[:3, :3] = random_rotation(rng)
+    T[:3, 3] = rng.uniform(-reach, reach, 3)
+    return T
+
+
 def symbolic_points(rng, symbols: Sequence[str], n: int = 5, low: float = -2.0, high: float = 2.0):
     """Random numeric points for checking a symbolic answer numerically.
 
@@ -511,3 +581,123 @@ def symbolic_expected_text(points_at: Callable) -> Callable:
         return (f"at {len(points)} points, the first {_point_text(points[0])}: {short(exp[0])}"
                 if len(points) and len(exp) else short(expected))
     return text
+
+
+
+def numbers_at_points(fn, points_at: Callable) -> Callable:
+    """A symbolic function as the numbers the sandbox returns: ``f(*args)`` of a case's :class:`Symbol` arguments.
+
+    ``fn`` is called with real sympy symbols of the arguments' names and its result is substituted
+    at every point of ``points_at(args)`` (``sympy.Matrix(value).subs(...).evalf()``): an array of
+    one entry per point.  The wrapped function stays ``__wrapped__`` (:func:`wrong_source`).
+    """
+    import functools
+
+    @functools.wraps(fn)
+    def numbers(*args):
+        import sympy
+
+        symbols = [sympy.Symbol(a.name, real=True) for a in args]
+        value = fn(*symbols)
+        out = []
+        for point in points_at(args):
+            mapping = {s: point[s.name] for s in symbols}
+            out.append(np.asarray(sympy.Matrix(value).subs(mapping).evalf(), dtype=float))
+        return np.array(out)
+    return numbers
+
+
+# --------------------------------------------------------------------------- wrong versions as source
+
+_PLAIN = (bool, int, float, str, type(None))
+
+
+def _plain(value) -> bool:
+    if isinstance(value, (tuple, list)):
+        return all(_plain(v) for v in value)
+    return isinstance(value, _PLAIN)
+
+
+def _globals_used(code) -> list:
+    """The global names ``code`` (and the functions, lambdas and comprehensions inside it) loads, in order."""
+    import dis
+
+    names = []
+    for ins in dis.get_instructions(code):
+        if ins.opname in ("LOAD_GLOBAL", "LOAD_NAME") and ins.argval not in names:
+            names.append(ins.argval)
+    for const in code.co_consts:
+        if hasattr(const, "co_code"):
+            names += [n for n in _globals_used(const) if n not in names]
+    return names
+
+
+def _def_source(fn) -> str:
+    """``fn``'s source from its ``def`` line (decorators left out), dedented."""
+    import inspect
+    import textwrap
+
+    lines, start = inspect.getsourcelines(fn)
+    text = textwrap.dedent("".join(lines))
+    for k, line in enumerate(text.splitlines(keepends=True)):
+        if line.lstrip().startswith(("def ", "async def ")):
+            return "".join(text.splitlines(keepends=True)[k:])
+    raise ValueError(f"{fn.__qualname__}: no def line in its source")
+
+
+def wrong_source(fn, name: str | None = None) -> str:
+    """A wrong version as a pasteable submission chunk, defining ``name`` (default: its own name).
+
+    The chunk holds the imports it needs (the modules and library functions its module imports at
+    its top), the plain constants it reads, every module-level function of its module that it
+    reaches (transitively, each once, before their callers) and its own source under ``name``, so it
+    runs on its own.  A symbolic wrapper (:func:`numbers_at_points`) gives the function it wraps.
+
+    Raises
+    ------
+    ValueError
+        When the wrong version reads a global that cannot be pasted (an object of the grader's,
+        a data structure): it is not self-contained.
+    """
+    import inspect
+    import re
+    import sys
+    import types
+
+    fn = inspect.unwrap(fn)
+    module = sys.modules[fn.__module__]
+    imports, constants, helpers, seen = [], [], [], set()
+
+    def visit(f):
+        seen.add(f.__name__)
+        for used in _globals_used(f.__code__):
+            if used in seen or used not in vars(module):
+                continue          # a builtin (or a name that is not there: the check finds it)
+            obj = vars(module)[used]
+            if isinstance(obj, types.ModuleType):
+                line = f"import {obj.__name__}" + (f" as {used}" if obj.__name__ != used else "")
+            elif inspect.isfunction(obj) and obj.__module__ == fn.__module__:
+                visit(obj)
+                continue
+            elif callable(obj) and not (getattr(obj, "__module__", "") or "autograder").startswith("autograder") \
+                    and getattr(obj, "__name__", None):
+                line = f"from {obj.__module__} import {obj.__name__}" + (
+                    f" as {used}" if obj.__name__ != used else "")
+            elif _plain(obj):
+                seen.add(used)
+                constants.append(f"{used} = {obj!r}")
+                continue
+            else:
+                raise ValueError(f"{fn.__module__}.{fn.__name__} uses {used} ({type(obj).__name__}), which "
+                                 f"cannot be pasted: a wrong version is self-contained within its module")
+            seen.add(used)
+            if line not in imports:
+                imports.append(line)
+        if f is not fn:
+            helpers.append(_def_source(f))
+
+    visit(fn)
+    own = re.sub(rf"^(\s*(?:async\s+)?def\s+){re.escape(fn.__name__)}\(", rf"\g<1>{name or fn.__name__}(",
+                 _def_source(fn), count=1)
+    head = "\n".join(imports + constants)
+    return "\n\n\n".join(([head] if head else []) + [h.rstrip() for h in helpers] + [own.rstrip()]) + "\n"

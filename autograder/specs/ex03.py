@@ -24,8 +24,7 @@ import numpy as np
 from kinelib.dh import PUMA560_STANDARD_DH, UR5_STANDARD_DH
 
 from ..drawing import as_pose, short_args, triads_figure  # no matplotlib
-from .base import Graded, Mistake, Outcome, Spec, Value, compare_pose, short
-from .ex01 import _random_pose
+from .base import Graded, Mistake, Outcome, Spec, Value, compare_pose, random_pose, short
 
 # ----------------------------------------------------------------------------- inputs
 
@@ -57,7 +56,7 @@ def random_tree(rng, n_frames):
     for k in range(1, n_frames):
         name = f"f{k}"
         parent[name] = f"f{int(rng.integers(0, k))}"
-        to_parent[name] = _random_pose(rng)
+        to_parent[name] = random_pose(rng)
     return parent, to_parent
 
 
@@ -80,7 +79,7 @@ def _chain_tree(rng, n_frames):
     parent, to_parent = {"f0": None}, {}
     for k in range(1, n_frames):
         parent[f"f{k}"] = f"f{k - 1}" if k <= 3 else f"f{int(rng.integers(1, k))}"
-        to_parent[f"f{k}"] = _random_pose(rng)
+        to_parent[f"f{k}"] = random_pose(rng)
     return parent, to_parent
 
 
@@ -101,7 +100,7 @@ def _tree_cases(rng, n=8):
     cases.append((parent, to_parent, max(parent, key=lambda f: (_depth(parent, f), f)), "f0"))  # j the root
     # cousins: f1 -> f2 -> f3 and f1 -> f4 -> f5, common ancestor f1 (not the root)
     parent = {"f0": None, "f1": "f0", "f2": "f1", "f3": "f2", "f4": "f1", "f5": "f4"}
-    to_parent = {f: _random_pose(rng) for f in parent if parent[f] is not None}
+    to_parent = {f: random_pose(rng) for f in parent if parent[f] is not None}
     cases.append((parent, to_parent, "f3", "f5"))
     parent, to_parent = random_tree(rng, int(rng.integers(4, 9)))
     same = str(rng.choice(sorted(parent)))

@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import inspect
 import os
-import textwrap
 
 from autograder import specs
+from autograder.specs.base import wrong_source
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SUBMISSIONS = os.path.join(REPO, "submissions")
@@ -45,9 +44,8 @@ def hostile_submission(name: str, directory) -> str:
 
 
 def mistake_source(exercise: str, function: str, mistake) -> str:
-    """The reference solution with ``function`` replaced by the mistake's wrong version."""
-    wrong = textwrap.dedent(inspect.getsource(mistake.wrong))
-    return (solution_source(exercise) + "\n\n" + wrong + f"\n\n{function} = {mistake.wrong.__name__}\n")
+    """The reference solution with ``function`` replaced by the mistake's wrong version (``base.wrong_source``)."""
+    return solution_source(exercise) + "\n\n" + wrong_source(mistake.wrong, function)
 
 
 def solved_exercises():

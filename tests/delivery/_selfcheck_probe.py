@@ -2,40 +2,41 @@
 
     python _selfcheck_probe.py IN.json OUT.json
 
-``IN.json``: ``{exercise: {"namespaces": {label: source}, "candidates": [[graded, label, function]]}}``;
-each namespace's source is executed once, and candidate ``function`` of namespace ``label`` is
-checked as the graded function ``graded`` by ``check()`` itself (the public cases).  ``OUT.json``: ``{"autograder": its folder, exercise: {"graded label function":
-[score, max_score, passed, total, mistake, feedback]}}``.  The delivery tests run it once with the
-instructor's autograder and once with the student edition's, and compare.
+``IN.json``: ``{exercise: {"sources": {label: source}, "candidates": [[graded, label]]}}``; each
+source is executed once, in a namespace of its own, and its function ``graded`` is checked by
+``check()`` itself (the public cases).  ``OUT.json``: ``{"autograder": its folder, exercise:
+{"graded label": verdict}}`` with :func:`verdict`.  The delivery tests run it with the student
+edition's autograder and compare with the grader's own grading of the same functions.
 """
 
 import json
-import math
 import sys
-
-import numpy as np
 
 import autograder
 from autograder import check
 
 
+def verdict(result):
+    """What the tests compare: None (not implemented), else status, passed, total, score, max_score, mistake, output."""
+    if result is None:
+        return None
+    return [result.status, result.passed, result.total, result.score, result.max_score, result.mistake,
+            result.output]
+
+
 def namespace(source: str) -> dict:
-    ns = {"np": np, "math": math}
-    exec(compile(source, "<candidates>", "exec"), ns)
+    ns = {"__name__": "__main__"}
+    exec(compile(source, "<candidate>", "exec"), ns)
     return ns
 
 
 def probe(exercise: str, job: dict) -> dict:
-    spaces = {label: namespace(src) for label, src in job["namespaces"].items()}
+    spaces = {label: namespace(src) for label, src in job["sources"].items()}
     out = {}
-    for graded, label, function in job["candidates"]:
-        fn = spaces[label].get(function)
-        if fn is None:
-            continue
-        fn.__name__ = graded
-        r = check(exercise, fn, verbose=False)[graded]
-        out[f"{graded} {label} {function}"] = (None if r is None else
-                                               [r.score, r.max_score, r.passed, r.total, r.mistake, r.output])
+    for graded, label in job["candidates"]:
+        fn = spaces[label].get(graded)
+        out[f"{graded} {label}"] = (verdict(check(exercise, fn, verbose=False)[graded]) if callable(fn)
+                                    else "missing")
     return out
 
 

@@ -242,7 +242,7 @@ def test_the_zip_holds_the_scripts_and_the_wheel_and_no_solution(ex01_zip):
         contents = [z.read(n) for n in names if n != wheel_name] + list(inner.values())
     tops = {n.split("/")[0] for n in inner}
     assert tops == {"kinelib", "autograder", "kinelib_course-0.1.0.dist-info"}
-    assert "autograder/gradescope.py" in inner and "autograder/specs/ex01.py" in inner
+    assert "autograder/gradescope.py" in inner and "autograder/specs/ex01/__init__.py" in inner
     assert not [n for n in names + list(inner) if "solution" in n.lower() or n.startswith(("tests/", "submissions/"))]
     for text in _solution_texts():
         assert not any(text in c for c in contents)

@@ -4,23 +4,22 @@ Built once into a tmp dir (as a git repository) and checked:
 
 - nothing of the instructor's answers is in it: no solutions/ or submissions/ (by name or by
   content), no solution marker, no line of a solution block outside the folders copied as they
-  are, every graded function of every exercise notebook still the blank stub, and spec modules
-  that keep no answer (the expected values and the known mistakes are recorded, not code);
-- its self-check says exactly what the instructor's says, for the solutions and for every known
-  mistake of every graded function (of a symbolic one: the first and the last), a probe run
-  under both autograders;
+  are, every graded function of every exercise notebook still the blank stub, and specs that keep
+  no answer (a package's __init__.py and public.py as they are, its answers.py recorded values);
+- its ``check()`` gives the grader's verdict and text on every public case, for every solution and
+  every named mistake pasted into it (the edition in a subprocess, the grader's grade_in_process
+  here);
 - its autograder is what ``check()`` imports and no more; its pyproject has the same dependencies;
 - a fresh clone of it passes its own ``course.py test`` (run with this venv's Python:
   ``KINELIB_COURSE_ENV=system``, the hub's way, so no second venv is built);
-- ``release`` refuses a non-empty folder and a folder inside the repository, and a spec module
-  that keeps code nobody reviewed for the edition stops it, leaving nothing behind.
+- ``release`` refuses a non-empty folder and a folder inside the repository, and an answer the
+  edition cannot record stops it, leaving nothing behind.
 """
 
 from __future__ import annotations
 
 import ast
 import hashlib
-import inspect
 import json
 import os
 import signal
@@ -38,6 +37,12 @@ sys.path.insert(0, str(ROOT))
 import edition_specs  # noqa: E402
 import release  # noqa: E402
 from autograder import specs  # noqa: E402
+from autograder.specs.base import wrong_source  # noqa: E402
+
+try:   # the self-check's module (its new home), else the runner
+    from autograder.selfcheck import grade_in_process  # noqa: E402
+except ImportError:
+    from autograder.runner import grade_in_process  # noqa: E402
 
 PROBE = Path(__file__).with_name("_selfcheck_probe.py")
 STUB = 'raise NotImplementedError("your code here")'
@@ -138,8 +143,30 @@ def test_every_graded_function_of_every_exercise_is_the_blank_stub(edition):
         assert not any(c.get("outputs") for c in nbformat.read(nb, 4).cells if c.cell_type == "code"), nb.name
 
 
+def _package_specs():
+    return [e for e in specs.available() if (ROOT / "autograder" / "specs" / e).is_dir()]
+
+
+def _module_specs():
+    return [e for e in specs.available() if e not in _package_specs()]
+
+
 def test_edition_specs_keep_no_answer(edition):
-    for exercise in specs.available():
+    """A spec package ships its __init__.py and public.py as they are, and an answers.py of recorded values."""
+    for exercise in _package_specs():
+        source, shipped = ROOT / "autograder" / "specs" / exercise, edition / "autograder" / "specs" / exercise
+        assert sorted(p.name for p in shipped.iterdir() if p.suffix == ".py") == sorted(edition_specs.PACKAGE_FILES)
+        for name in ("__init__.py", "public.py"):
+            assert (shipped / name).read_bytes() == (source / name).read_bytes(), (exercise, name)
+        tree = ast.parse((shipped / "answers.py").read_text(encoding="utf-8"))
+        # no code: an import of the codec, the recorded data, and one look-up (or None) per name
+        assert not [n for n in ast.walk(tree) if isinstance(n, (ast.FunctionDef, ast.Lambda, ast.ClassDef))], exercise
+        assert [ast.unparse(n) for n in tree.body if isinstance(n, (ast.Import, ast.ImportFrom))] == \
+            ["from .._recorded import Answers"], exercise
+        names = edition_specs.answers_names((source / "__init__.py").read_text(encoding="utf-8"))
+        assigned = [t.id for n in tree.body if isinstance(n, ast.Assign) for t in n.targets]
+        assert assigned == ["_RECORDED", *names], exercise
+    for exercise in _module_specs():   # the older layout, rewritten by edition_specs
         tree = ast.parse((edition / "autograder" / "specs" / f"{exercise}.py").read_text(encoding="utf-8"))
         module = __import__(f"autograder.specs.{exercise}", fromlist=["SPEC"])
         wrongs = edition_specs.wrong_functions(module.SPEC, module)
@@ -150,17 +177,19 @@ def test_edition_specs_keep_no_answer(edition):
             for kw in call.keywords:
                 if kw.arg == "expected":
                     assert ast.unparse(kw.value) == "_REC.recorded_below", exercise  # a placeholder, no code
-    # the answers found in the instructor's modules are gone
+    # the answers found in the instructor's specs are gone
     for exercise, names in {"ex05": ["fallback_two_link", "fallback_three_link", "_ik", "_two_link_branch"],
                             "ex06": ["expected_arm", "expected_head_angle", "_arm_variant"],
                             "ex07": ["expected_jacobian", "expected_gradient_descent", "expected_dls", "_J"],
                             "ex03": ["_dh", "_rz"], "ex04": ["_frames", "_box", "expected_bounding_box"]}.items():
-        text = (edition / "autograder" / "specs" / f"{exercise}.py").read_text(encoding="utf-8")
+        shipped = edition / "autograder" / "specs"
+        text = "".join(p.read_text(encoding="utf-8") for p in [shipped / f"{exercise}.py", *(shipped / exercise).glob("*.py")]
+                       if p.is_file())
         for name in names:
             assert f"def {name}(" not in text, (exercise, name)
 
 
-# ----------------------------------------------------------------------------- the same self-check
+# ----------------------------------------------------------------------------- the same verdicts
 
 
 def solution_source(path: Path) -> str:
@@ -175,60 +204,74 @@ def solution_source(path: Path) -> str:
     return "\n\n".join(chunks)
 
 
-def mistakes_source(module) -> str:
-    """Every top-level function of a spec module (the known mistakes and the helpers they call)."""
-    source = inspect.getsource(module)
-    tree = ast.parse(source)
-    return "from __future__ import annotations\n\n" + "\n\n".join(
-        ast.get_source_segment(source, n) for n in tree.body if isinstance(n, ast.FunctionDef))
-
-
-def probe_jobs() -> dict:
+def equivalence_jobs() -> dict:
+    """Per exercise: the solution, and the solution with each named mistake pasted in (``base.wrong_source``)."""
     jobs = {}
     for path in sorted((ROOT / "solutions").glob("*.ipynb")):
         exercise = nbformat.read(path, 4).metadata["kinelib"]["exercise"]
-        module = __import__(f"autograder.specs.{exercise}", fromlist=["SPEC"])
-        candidates = []
-        for g in module.SPEC.functions:
-            candidates.append([g.name, "solution", g.name])
-            # every known mistake; for a symbolic answer (sympy is slow) the first and the last, which
-            # goes through every detector before it
-            mistakes = g.mistakes if g.points_at is None else [g.mistakes[0], g.mistakes[-1]]
-            candidates += [[g.name, "mistakes", m.wrong.__name__] for m in mistakes]
-        jobs[exercise] = {"namespaces": {"solution": solution_source(path), "mistakes": mistakes_source(module)},
-                          "candidates": candidates}
+        solution = solution_source(path)
+        sources, candidates = {"solution": solution}, []
+        for g in specs.load(exercise).functions:
+            candidates.append([g.name, "solution"])
+            for m in g.mistakes:
+                label = f"mistake {m.name}"
+                sources[f"{g.name}: {label}"] = (f"{solution}\n\n\n# the known mistake, overriding the solution\n"
+                                                 f"{wrong_source(m.wrong, g.name)}")
+                candidates.append([g.name, f"{g.name}: {label}"])
+        jobs[exercise] = {"sources": sources, "candidates": candidates}
     return jobs
 
 
-def run_probes(places, jobs_file: Path, tmp_path: Path) -> list[dict]:
-    """The probe under the autograder of each of ``places``, all at once; their results."""
-    procs = []
-    for k, where in enumerate(places):
-        env = {key: v for key, v in os.environ.items() if key != "PYTHONPATH"}
-        env.update(PYTHONPATH=str(where), MPLBACKEND="Agg")
-        out = tmp_path / f"probe-{k}.json"
-        procs.append((out, subprocess.Popen([sys.executable, str(PROBE), str(jobs_file), str(out)], cwd=where,
-                                            env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)))
-    results = []
-    for out, proc in procs:
-        _, err = proc.communicate(timeout=300)
-        assert proc.returncode == 0, err[-3000:]
-        results.append(json.loads(out.read_text(encoding="utf-8")))
-    return results
+def grader_verdicts(jobs: dict) -> dict:
+    """The grader's own grading of the public cases (``grade_in_process``, this process), as the probe reports it."""
+    sys.path.insert(0, str(PROBE.parent))
+    try:
+        from _selfcheck_probe import namespace, verdict
+    finally:
+        sys.path.remove(str(PROBE.parent))
+    out = {}
+    for exercise, job in jobs.items():
+        spec = specs.load(exercise)
+        spaces = {label: namespace(src) for label, src in job["sources"].items()}
+        out[exercise] = {}
+        for graded, label in job["candidates"]:
+            fn = spaces[label].get(graded)
+            out[exercise][f"{graded} {label}"] = (verdict(grade_in_process(spec, {graded: fn})[graded])
+                                                  if callable(fn) else "missing")
+    return out
 
 
-def test_the_edition_s_self_check_says_what_the_instructor_s_says(edition, tmp_path):
-    jobs_file = tmp_path / "jobs.json"
-    jobs_file.write_text(json.dumps(probe_jobs()), encoding="utf-8")
-    theirs, ours = run_probes([ROOT, edition], jobs_file, tmp_path)
-    assert Path(theirs.pop("autograder")).parent == ROOT / "autograder"
-    assert Path(ours.pop("autograder")).parent == edition / "autograder"   # the edition's own, not the venv's
-    assert ours == theirs
-    named = [k for r in ours.values() for k, v in r.items() if " mistakes " in k and v and v[4]]
-    assert len(named) > 40  # the known mistakes are still recognised on the public cases
-    for exercise, results in ours.items():
-        for key, (score, max_score, *_rest) in ((k, v) for k, v in results.items() if " solution " in k):
-            assert score == max_score, (exercise, key)
+def test_the_edition_s_check_gives_the_grader_s_verdict_and_text_on_every_public_case(edition, tmp_path):
+    """For every solution and every named mistake pasted into it: the same status, counts, score, mistake, text."""
+    jobs = equivalence_jobs()
+    jobs_file, out = tmp_path / "jobs.json", tmp_path / "edition.json"
+    jobs_file.write_text(json.dumps(jobs), encoding="utf-8")
+    env = {key: v for key, v in os.environ.items() if key != "PYTHONPATH"}
+    env.update(PYTHONPATH=str(edition), MPLBACKEND="Agg")
+    proc = subprocess.Popen([sys.executable, str(PROBE), str(jobs_file), str(out)], cwd=edition, env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        ours = grader_verdicts(jobs)
+    finally:
+        _, err = proc.communicate(timeout=600)
+    assert proc.returncode == 0, err[-3000:]
+    theirs = json.loads(out.read_text(encoding="utf-8"))
+    assert Path(theirs.pop("autograder")).parent == edition / "autograder"   # the edition's own, not the venv's
+    assert sorted(theirs) == sorted(ours) == sorted(specs.available())
+    for exercise in ours:
+        assert set(theirs[exercise]) == set(ours[exercise]), exercise
+        different = {k: (theirs[exercise][k], v) for k, v in ours[exercise].items() if theirs[exercise][k] != v}
+        assert not different, (exercise, list(different.items())[:3])
+    results = [(k, v) for r in ours.values() for k, v in r.items()]
+    assert all(v != "missing" for _, v in results)
+    for key, (status, passed, total, score, max_score, mistake, _) in results:
+        if key.endswith(" solution"):
+            assert status == "passed" and passed == total and score == max_score, key
+    named = [k for k, v in results if ": mistake " in k and v[5] == k.split(": mistake ", 1)[1]]
+    assert len(named) > 100  # the known mistakes are named on the public cases, by both
+    for exercise in ours:
+        for g in specs.load(exercise).functions:   # every public case is judged, by both
+            assert ours[exercise][f"{g.name} solution"][2] == len(g.public)
 
 
 # ----------------------------------------------------------------------------- its parts
@@ -236,7 +279,7 @@ def test_the_edition_s_self_check_says_what_the_instructor_s_says(edition, tmp_p
 
 def test_its_autograder_is_what_check_imports_and_no_more(edition):
     package = edition / "autograder"
-    roots = list(release.CHECK_ROOTS) + [str(p.relative_to(package)) for p in (package / "specs").glob("*.py")]
+    roots = list(release.CHECK_ROOTS) + [str(p.relative_to(package)) for p in (package / "specs").rglob("*.py")]
     assert {str(p.relative_to(package)) for p in package.rglob("*.py")} == \
         {str(p) for p in release.check_closure(package, roots)}
     for absent in ("cli.py", "__main__.py", "html.py", "journal.py", "report.py", "drawing.py", "README.md"):
@@ -301,9 +344,33 @@ def test_an_empty_folder_is_fine(tmp_path):
     assert release.check_destination(tmp_path / "empty") == (tmp_path / "empty").resolve()
 
 
-def test_an_unreviewed_spec_change_stops_the_release_and_leaves_nothing(tmp_path, monkeypatch):
-    monkeypatch.setitem(edition_specs.KEPT, "ex05", edition_specs.KEPT["ex05"] - {"judge_closest"})
+def test_an_answer_the_edition_cannot_record_stops_the_release_and_leaves_nothing(tmp_path, monkeypatch):
+    """__init__.py may take from answers.py only generators, expected= callables, the WrongVersions and draw."""
+    names = edition_specs.answers_names
+    monkeypatch.setattr(edition_specs, "answers_names", lambda text, exercise="": names(text, exercise) + (
+        ["random_pose"] if exercise == "ex01" else []))
     (tmp_path / "empty").mkdir()
-    with pytest.raises(release.ReleaseError, match=r"ex05: the student edition would keep \['judge_closest'\]"):
+    with pytest.raises(release.ReleaseError, match=r"ex01: __init__.py takes answers.random_pose"):
         release.build(tmp_path / "empty")
     assert list((tmp_path / "empty").iterdir()) == []   # the folder that was there stays, empty
+
+
+def test_answers_names_are_what_init_takes_from_answers():
+    text = "from . import answers, public\nfrom .answers import WRONG\nX = f(answers.gen, answers.WRONG, public.P)\n"
+    assert edition_specs.answers_names(text) == ["WRONG", "gen"]
+    for bad in ("from . import answers\nX = answers\n", "import autograder.specs.ex01.answers\n",
+                "from .answers import gen as g\n"):
+        with pytest.raises(edition_specs.SpecError):
+            edition_specs.answers_names(bad)
+
+
+@pytest.mark.skipif(not any(not (ROOT / "autograder" / "specs" / e).is_dir() for e in specs.available()),
+                    reason="every spec is a package: no module is rewritten")
+def test_an_unreviewed_module_spec_change_stops_the_release_and_leaves_nothing(tmp_path, monkeypatch):
+    exercise = [e for e in specs.available() if not (ROOT / "autograder" / "specs" / e).is_dir()][-1]
+    name = sorted(edition_specs.KEPT[exercise] - {"SPEC", "np", "math", "Graded", "Mistake", "Spec"})[0]
+    monkeypatch.setitem(edition_specs.KEPT, exercise, edition_specs.KEPT[exercise] - {name})
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(release.ReleaseError, match=rf"{exercise}: the student edition would keep \['{name}'\]"):
+        release.build(tmp_path / "empty")
+    assert list((tmp_path / "empty").iterdir()) == []

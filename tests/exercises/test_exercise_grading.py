@@ -11,12 +11,9 @@ so the whole file takes well under a minute.
 
 from __future__ import annotations
 
-import inspect
 import json
-import re
 import subprocess
 import sys
-import textwrap
 from pathlib import Path
 
 import nbformat
@@ -26,6 +23,7 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
 from autograder import specs  # noqa: E402
+from autograder.specs.base import wrong_source  # noqa: E402
 
 SOLUTIONS = sorted((ROOT / "solutions").glob("[0-9][0-9]_*.ipynb"))
 EXERCISE_OF = {p.name: nbformat.read(p, 4).metadata["kinelib"]["exercise"] for p in SOLUTIONS}
@@ -103,19 +101,6 @@ def _solution_code(path: Path) -> str:
     return "\n\n\n".join(cells)
 
 
-def _wrong_source(fn, name: str) -> str:
-    """The wrong version's source under the graded name, with the module helpers it calls."""
-    module = sys.modules[fn.__module__]
-    helpers = []
-    for used in fn.__code__.co_names:
-        obj = getattr(module, used, None)
-        if inspect.isfunction(obj) and obj.__module__ == fn.__module__ and obj is not fn:
-            helpers.append(textwrap.dedent(inspect.getsource(obj)))
-    source = textwrap.dedent(inspect.getsource(fn))
-    source = re.sub(rf"^def {re.escape(fn.__name__)}\(", f"def {name}(", source, count=1, flags=re.M)
-    return "\n\n".join(helpers + [source])
-
-
 def _mistake_cases():
     out = []
     for path in SOLUTIONS:
@@ -139,7 +124,7 @@ def mistake_reports(tmp_path_factory):
         code = _solution_code(ROOT / "solutions" / nb_name)
         path = folder / f"{exercise}_{fn_name}_{k}.py"
         path.write_text(f"# exercise: {exercise}\n{code}\n\n\n# the known mistake, overriding the solution\n"
-                        f"{_wrong_source(m.wrong, fn_name)}\n")
+                        f"{wrong_source(m.wrong, fn_name)}")
         paths.append(path)
     reports = kinegrade(paths, folder / "out.json")
     return {Path(r["submission"]).stem: r for r in reports}

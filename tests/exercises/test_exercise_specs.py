@@ -5,11 +5,14 @@
   this checks the spec even where the sandbox cannot import sympy yet;
 - the trusted helpers of ex06 agree with kinelib.ik's solvers on the exercise's own cases;
 - the references of ex04 reproduce the checked poses of ``reference/robots.md``;
-- hidden cases are reproducible (same seed, same cases) and differ between seeds.
+- hidden cases are reproducible (same seed, same cases) and differ between seeds;
+- every wrong version of every spec is self-contained: its pasteable chunk (``base.wrong_source``,
+  what the tests and tools paste into submissions) runs on its own and gives what it gives in the spec.
 """
 
 from __future__ import annotations
 
+import inspect
 import json
 import math
 import sys
@@ -203,3 +206,38 @@ def test_ex06_lift_angle_for_z_is_not_compared_with_cozmo_approach():
     """Issue 17: cozmo_approach's lift formula has another pivot; it is off limits, not the reference."""
     g = specs.load("ex06").function("lift_angle_for_z")
     assert g.compare_with is None and "kinelib.ik.cozmo_approach" in g.off_limits
+
+
+# ----------------------------------------------------------------------------- wrong versions, self-contained
+
+WRONG_VERSIONS = [(e, g.name, k, m.name) for e in specs.available() for g in specs.load(e).functions
+                  for k, m in enumerate(g.mistakes)]
+
+
+def _outcome(fn, args):
+    """What a call gives, comparably: the class of what it raised, or its value as rounded text."""
+    try:
+        value = fn(*args)
+    except NameError as exc:
+        pytest.fail(f"not self-contained: {exc}")
+    except Exception as exc:  # noqa: BLE001 - a wrong version may raise, as a student's would
+        return ("raises", type(exc).__name__)
+    try:
+        return ("value", repr(np.round(np.asarray(value, dtype=float), 9).tolist()))
+    except (TypeError, ValueError):
+        return ("other", repr(value))
+
+
+@pytest.mark.parametrize("exercise, function, k, mistake", WRONG_VERSIONS,
+                         ids=[f"{e}-{f}-{m}" for e, f, _, m in WRONG_VERSIONS])
+def test_every_wrong_version_runs_on_its_own(exercise, function, k, mistake):
+    """Pasted alone into a fresh namespace, the chunk defines ``function``, which does what the wrong version does."""
+    from autograder.specs.base import wrong_source
+
+    m = specs.load(exercise).function(function).mistakes[k]
+    namespace = {"__name__": "pasted"}
+    exec(compile(wrong_source(m.wrong, function), f"<{exercise} {function}: {mistake}>", "exec"), namespace)
+    pasted, original = namespace[function], inspect.unwrap(m.wrong)
+    for case in specs.load(exercise).function(function).public:
+        args = wire.decode(wire.encode(list(case)))   # as the sandbox passes them (sympy symbols for Symbol)
+        assert _outcome(pasted, args) == _outcome(original, args), case

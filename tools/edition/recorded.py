@@ -1,18 +1,18 @@
 """Recorded values of the student edition's exercise specifications.
 
-The student edition's spec modules (``autograder/specs/exNN.py``, written by
-``tools/release.py``) contain no executable version of any graded function,
-right or wrong: what ``check()`` needs from them on the public cases was
-computed when the edition was made and is stored as data here:
+The student edition's specs contain no executable version of any graded function, right or
+wrong.  A spec package ``exNN/`` ships its ``__init__.py`` and ``public.py`` as they are and an
+``answers.py`` written by ``tools/release.py`` in place of the instructor's: the same names,
+each a look-up of values computed when the edition was made and stored as data here:
 
-- the expected value of every public case (``Graded.expected``);
-- the value each known mistake (``Mistake.wrong``) gives on those cases (for a
-  symbolic answer: its numbers at the case's points), so that the feedback
-  still names the mistake.
+- the expected value of every public case (an ``expected=`` callable of answers.py);
+- the value each wrong version (``answers.WRONG``) gives on those cases (for a symbolic answer:
+  its numbers at the case's points), so that the feedback still names the mistake;
+- no hidden case (every generator returns none) and no picture.
 
-The comparisons, the judges and the known mistakes' names and hints are the
-instructor's own code and text.  Only the public cases are recorded: the
-edition's self-check has no hidden cases (``Spec.n_hidden == 0``).
+The comparisons, the judges and the known mistakes' names and hints are the instructor's own
+code and text (``public.py``).  A spec that is still a module ``exNN.py`` is rewritten instead
+(``tools/edition_specs.py``), with the same codec.
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ import json
 
 import numpy as np
 
-__all__ = ["Recorded", "NotRecorded", "encode", "decode", "key"]
+__all__ = ["Answers", "Recorded", "NotRecorded", "encode", "decode", "key", "no_hidden_cases"]
 
 
 class NotRecorded(LookupError):
@@ -33,7 +33,7 @@ class NotRecorded(LookupError):
 
 def encode(obj):
     """``obj`` as plain JSON data, types kept (tuple, ndarray and its dtype, numpy scalar, Raised, Symbol)."""
-    from autograder.wire import Raised, Symbol
+    from autograder.specs.base import Raised, Symbol
 
     if obj is None or isinstance(obj, (bool, str)):
         return obj
@@ -58,7 +58,7 @@ def encode(obj):
 
 def decode(data):
     """The inverse of :func:`encode`."""
-    from autograder.wire import Raised, Symbol
+    from autograder.specs.base import Raised, Symbol
 
     if isinstance(data, list):
         return [decode(x) for x in data]
@@ -84,6 +84,20 @@ def key(args) -> str:
     return json.dumps(encode(tuple(args)), sort_keys=True)
 
 
+def _close(a, b) -> bool:
+    """The same arguments up to round-off (a platform's last bit of sin and cos): same structure, close numbers."""
+    if isinstance(a, (list, tuple)) and isinstance(b, (list, tuple)):
+        return type(a) is type(b) and len(a) == len(b) and all(_close(x, y) for x, y in zip(a, b))
+    if isinstance(a, dict) and isinstance(b, dict):
+        return list(a) == list(b) and all(_close(a[k], b[k]) for k in a)
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        return (isinstance(a, np.ndarray) and isinstance(b, np.ndarray) and a.shape == b.shape
+                and a.dtype == b.dtype and bool(np.allclose(a, b, rtol=1e-12, atol=1e-12)))
+    if isinstance(a, float) and isinstance(b, float):
+        return abs(a - b) <= 1e-12 * (1.0 + abs(a))
+    return type(a) is type(b) and a == b
+
+
 # ----------------------------------------------------------------------------- the recorded functions
 
 
@@ -103,10 +117,12 @@ class RecordedFunction:
         self._results = results
 
     def __call__(self, *args):
-        try:
-            result = self._results[key(args)]
-        except KeyError:
-            raise NotRecorded(f"{self.__name__}: the student edition records the public cases only") from None
+        result = self._results.get(key(args))
+        if result is None:   # computed here with another last bit: the recorded case it is
+            near = [k for k in self._results if _close(decode(json.loads(k)), tuple(args))]
+            if len(near) != 1:
+                raise NotRecorded(f"{self.__name__}: the student edition records the public cases only")
+            result = self._results[near[0]]
         if "raises" in result:
             _raise(result["raises"])
         return decode(result["value"])
@@ -118,8 +134,43 @@ class RecordedFunction:
         return f"<recorded {self.__name__}>"
 
 
+def no_hidden_cases(rng):
+    """A generator of hidden cases in the student edition: none."""
+    return []
+
+
+class Answers:
+    """The recorded answers.py of one spec package (the JSON text ``tools/release.py`` wrote).
+
+    ``{"exercise", "expected": {name: {case key: result}}, "wrong": {name: [[function, mistake,
+    function name, {case key: result}], ...]}}``; a result is ``{"value": encoded}`` or
+    ``{"raises": class name}``.
+    """
+
+    no_hidden_cases = staticmethod(no_hidden_cases)
+
+    def __init__(self, text: str):
+        data = json.loads(text)
+        self.exercise = data["exercise"]
+        self._expected = data["expected"]
+        self._wrong = data["wrong"]
+
+    def expected(self, name: str) -> RecordedFunction:
+        """The ``expected=`` callable ``name`` of answers.py, as recorded on the public cases."""
+        return RecordedFunction(name, self._expected[name])
+
+    def wrong_versions(self, name: str):
+        """The :class:`~autograder.specs.base.WrongVersions` ``name`` of answers.py, each as recorded."""
+        from autograder.specs.base import WrongVersions
+
+        out = WrongVersions()
+        for function, mistake, fn_name, results in self._wrong[name]:
+            out[(function, mistake)] = RecordedFunction(fn_name, results)
+        return out
+
+
 class Recorded:
-    """The recorded data of one spec module (the JSON text ``tools/release.py`` wrote)."""
+    """The recorded data of one spec module ``exNN.py`` (the older layout, rewritten by ``tools/edition_specs.py``)."""
 
     def __init__(self, text: str):
         data = json.loads(text)

@@ -1,0 +1,94 @@
+"""ex01's public part: the public cases, the judges and the hints (what a student may read).
+
+It ships in the student edition as it is.  The wrong versions the hints describe are in
+``answers.py``, bound to them by name (``base.join_mistakes``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..base import Outcome, Raised, compare_allclose, returns_instead_of_raising
+
+# ----------------------------------------------------------------------------- the public cases
+
+PUBLIC = {
+    "translate": [(1.0, 2.0, 3.0), (-10.0, 0.0, 5.5)],
+    "rot_x": [(np.pi / 2,), (0.3,)],
+    "rot_y": [(np.pi / 2,), (0.3,)],
+    "rot_z": [(np.pi / 2,), (0.3,)],
+    "rotate_about": [((1.0, 0.0, 0.0), np.pi), ((2.0, 3.0, 0.0), 0.5)],
+    "to_cartesian": [(np.array([2.0, 4.0, 6.0, 2.0]),), (np.array([[3.0], [6.0], [9.0], [3.0]]),),
+                     (np.array([1.0, 0.0, 0.0, 0.0]),), ([3.0, -6.0, 9.0, -3.0],)],
+    "invert_transform": [(np.array([[0, -1, 0, 1], [1, 0, 0, 2], [0, 0, 1, 3], [0, 0, 0, 1.0]]),),
+                         ([[1.0, 0.0, 0.0, 5.0], [0.0, 0.0, -1.0, 0.0], [0.0, 1.0, 0.0, -2.0],
+                           [0.0, 0.0, 0.0, 1.0]],)],
+}
+
+# ----------------------------------------------------------------------------- judges
+
+
+def compare_cartesian(args, expected, got):
+    """Equal values *and* the shape the task states, ``(3,)``, for a column input too."""
+    if not isinstance(expected, Raised) and got.array is not None and got.array.shape != (3,):
+        return Outcome(False, f"shape {got.array.shape}: the task asks for shape (3,)")
+    return compare_allclose(args, expected, got)
+
+
+#: invert_transform builds the rigid inverse: a general inverse is ruled out.
+GENERAL_INVERSES = {name: "a general matrix inverse; build the rigid inverse [[Rᵀ, −Rᵀ·t], [0, 1]]"
+                    for name in ("numpy.linalg.inv", "numpy.linalg.pinv", "numpy.linalg.tensorinv",
+                                 "sympy.matrices.matrixbase.MatrixBase.inv")}
+
+# ----------------------------------------------------------------------------- the hints, in the order they are tried
+
+_DEGREES = "you used degrees: the course's angles are radians (np.sin/np.cos take radians)"
+_TRANSPOSED = ("your {f} is the transpose of the active rotation (the slides' form): "
+               "with column vectors, {f}(π/2) must turn {a} onto {b}, and your matrix turns it onto −{b}")
+
+HINTS = {
+    "translate": [
+        ("translation in the bottom row", "the translation is in the bottom row (the row-vector form); with "
+         "column vectors dx, dy, dz go in the last column"),
+    ],
+    "rot_x": [
+        ("transposed rotation", _TRANSPOSED.format(f="rot_x", a="y", b="z")),
+        ("degrees", _DEGREES),
+    ],
+    "rot_y": [
+        ("transposed rotation", _TRANSPOSED.format(f="rot_y", a="z", b="x") + " (rot_y is the one "
+         "where +sin sits top right)"),
+        ("degrees", _DEGREES),
+    ],
+    "rot_z": [
+        ("transposed rotation (slides' form)", _TRANSPOSED.format(f="rot_z", a="x", b="y")),
+        ("degrees", _DEGREES),
+        ("3x3 instead of 4x4", "a 3x3 instead of a 4x4: homogeneous transforms are 4x4 "
+         "(add the row and column of the identity)"),
+    ],
+    "rotate_about": [
+        ("multiplication order reversed", "the multiplication order is reversed: it is Translate(p)·RotZ(θ)·"
+         "Translate(−p) (the matrix applied first stands on the right)"),
+        ("rotates about the origin", "this rotates about the origin: move p to the origin first and back "
+         "afterwards"),
+        ("transposed rotation (slides' form)", "the rotation inside is the transpose of the active rot_z (the "
+         "slides' form)"),
+    ],
+    "to_cartesian": [
+        ("did not divide by w", "you did not divide by w: (x, y, z, w) is the point (x/w, y/w, z/w)"),
+        ("kept w", "return the three Cartesian coordinates, not the 4-vector"),
+        ("column returned", "return shape (3,) for a column input too: flatten v first (np.asarray(v).reshape(4))"),
+        ("list input not accepted", "v may be a plain list or a (4, 1) column: make it a flat float array of 4 "
+         "numbers (np.asarray, then reshape) before you index it"),
+        ("no ValueError at w == 0", "a direction (w == 0) has no Cartesian point: raise ValueError instead "
+         "of dividing by zero", returns_instead_of_raising),
+    ],
+    "invert_transform": [
+        ("transposed the whole matrix", "transposing the whole matrix does not invert the translation: the "
+         "inverse is [[Rᵀ, −Rᵀ·t], [0, 1]]"),
+        ("translation not rotated", "the inverse translation is −Rᵀ·t: you negated t without rotating it by Rᵀ"),
+        ("translation rotated by R", "the inverse translation is −Rᵀ·t: you rotated it by R instead of Rᵀ"),
+        ("nested list not accepted", "T may be a nested list: make it a float array (np.asarray) before you "
+         "slice it"),
+    ],
+}
