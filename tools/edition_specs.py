@@ -41,32 +41,6 @@ import recorded  # noqa: E402  (the codec; shipped as autograder/specs/_recorded
 
 #: Helpers that the edition's comparisons still use, rewritten on kinelib (or on the recorded values).
 OVERRIDES = {
-    "ex02": {
-        # the numeric references: the expected values are recorded
-        "_rotate_about_at": "_rotate_about_at = None",
-        "_dh_at": "_dh_at = None",
-        "_dh_inverse_at": "_dh_inverse_at = None",
-        "_fk_at": "_fk_at = None",
-        "_center_at": "_center_at = None",
-        "_detector": '''
-def _detector(wrong, points_at):
-    """``detect``: the mistake's recorded numbers at the case's points against the student's numbers."""
-    def detect(args, expected, got):
-        try:
-            numbers = wrong(*args)
-        except Exception:  # noqa: BLE001 - a mistake that cannot be evaluated matches nothing
-            return False
-        return same_allclose(np.asarray(numbers), got)
-    return detect
-''',
-    },
-    "ex03": {
-        "_public_frame_cases": '''
-def _public_frame_cases():
-    """A small named tree: base -> a -> c, base -> b (recorded)."""
-    return _REC.public_cases("frame_to_frame")
-''',
-    },
     "ex05": {
         "planar_fk": '''
 def planar_fk(thetas, lengths):
@@ -121,23 +95,6 @@ def _undamped(args, expected, got):
 #: What each edition module keeps besides the recorded mistakes (reviewed: comparisons, judges,
 #: detectors, public inputs, constants, imports).  A change here is a review of the new code.
 KEPT = {
-    "ex01": {"np", "Graded", "Mistake", "Outcome", "Spec", "compare_allclose", "compare_pose", "compare_cartesian",
-             "returns_instead_of_raising", "_DEGREES", "_TRANSPOSED", "SPEC"},
-    "ex02": {"math", "zlib", "np", "Graded", "Mistake", "Spec", "Symbol", "same_allclose",
-             "N_POINTS", "_ranges", "_make_points_at", "_cases", "_rotate_about_at", "_dh_at", "_dh_inverse_at",
-             "_fk_at", "_center_at", "_detector", "_graded", "_ORDER", "_SLIDES", "SPEC",
-             # the symbolic feedback (points substituted, the math.cos hint) and its detectors: no answer
-             "FLOAT_ON_SYMBOL", "compare_symbolic", "numeric_function_on_symbol", "symbolic_expected_text",
-             "_float_on_symbol", "_leftover_symbols"},
-    "ex03": {"np", "Graded", "Mistake", "Spec", "compare_pose", "_public_frame_cases", "_ORDER", "_tree_context",
-             "SPEC",
-             # standard_to_tree, judged by forward kinematics: the published tables, the standard product the
-             # task defines (not the conversion), kinelib's chain_fk on the student's rows
-             "Outcome", "Value", "short", "PUMA560_STANDARD_DH", "UR5_STANDARD_DH", "_OFFSET_TABLE", "_standard_fk",
-             "_test_angles", "compare_tree_rows", "same_chain"},
-    "ex04": {"math", "np", "Graded", "Mistake", "Raised", "Spec", "compare_allclose", "compare_pose",
-             "returns_instead_of_raising", "_value_instead_of_error", "_DEGREES", "_COZMO", "_SLIDES",
-             "_Q_FIRST", "FOOTPRINT_CORNERS", "_HEIGHTS_PUBLIC", "_BOX_PUBLIC", "SPEC"},
     "ex05": {"math", "np", "Graded", "Mistake", "Outcome", "Spec", "Value", "angles_close", "compare_allclose",
              "same_angles", "short", "planar_fk", "closest_distance", "_rows", "_tol", "SIN_TOL", "_judge_branches",
              "judge_two_link", "judge_three_link", "judge_closest", "judge_one_link", "_nan_instead_of_empty",

@@ -46,8 +46,8 @@ from ..wire import Raised, Symbol, Value, encode, short
 
 __all__ = [
     "Spec", "Graded", "Mistake", "Outcome", "Value", "Raised", "Symbol",
-    "WrongVersions", "join_mistakes", "wrong_source", "numbers_at_points", "random_rotation", "random_pose",
-    "compare_allclose", "compare_pose", "same_allclose", "wrap_angle", "short",
+    "WrongVersions", "FromWrong", "join_mistakes", "wrong_source", "numbers_at_points", "random_rotation",
+    "random_pose", "compare_allclose", "compare_pose", "same_allclose", "wrap_angle", "short",
     "compare_symbolic", "symbolic_expected_text", "numeric_function_on_symbol", "FLOAT_ON_SYMBOL",
 ]
 
@@ -104,23 +104,43 @@ class WrongVersions(dict):
 
     A function may be registered under several keys (decorators stacked).  The
     mistake's name is the one of its hint in public.py (:func:`join_mistakes`).
+    ``points_at`` (``{graded function: points_at}``, ex02) names the symbolic functions: their
+    wrong versions are registered as the numbers the sandbox returns at the case's points
+    (:func:`numbers_at_points`); the decorator still returns the function itself.
     """
+
+    def __init__(self, points_at: dict | None = None):
+        super().__init__()
+        self.points_at = dict(points_at or {})
 
     def __call__(self, function: str, mistake: str):
         def register(fn):
             key = (function, mistake)
             if key in self:
                 raise ValueError(f"two wrong versions of {function} named {mistake!r}")
-            self[key] = fn
+            points_at = self.points_at.get(function)
+            self[key] = fn if points_at is None else numbers_at_points(fn, points_at)
             return fn
         return register
 
 
-def join_mistakes(hints: dict, wrong) -> dict:
+class FromWrong:
+    """A hint's ``detect`` made from its wrong version: :func:`join_mistakes` gives the mistake
+    ``factory(wrong version)``, for a detector that needs what the wrong version returns (ex07's
+    "damping left out": any failure where JᵀJ is singular, the undamped step's value elsewhere)."""
+
+    def __init__(self, factory: Callable):
+        self.factory = factory
+
+
+def join_mistakes(hints: dict, wrong, detect: Callable | None = None) -> dict:
     """``{graded function: [Mistake, ...]}``: public.py's hints joined with answers.py's wrong versions.
 
     ``hints`` is ``{function: [(mistake name, hint text[, detect]), ...]}`` (the order is the order in
-    which the grader tries them); ``wrong`` maps ``(function, mistake name)`` to the wrong version.
+    which the grader tries them; a hint's detect may be a :class:`FromWrong`); ``wrong`` maps
+    ``(function, mistake name)`` to the wrong version.
+    ``detect``, optional, is ``detect(wrong version) -> detect callable``, for the hints that have
+    none of their own (ex02 recognises a symbolic mistake by its numbers at the points).
 
     Raises
     ------
@@ -137,7 +157,11 @@ def join_mistakes(hints: dict, wrong) -> dict:
             if (function, name) not in wrong:
                 problems.append(f"{function}: hint {name!r} has no wrong version")
                 continue
-            out[function].append(Mistake(name, hint, wrong[(function, name)], detect=rest[0] if rest else None))
+            fn = wrong[(function, name)]
+            own = rest[0] if rest else (detect(fn) if detect is not None else None)
+            if isinstance(own, FromWrong):
+                own = own.factory(fn)
+            out[function].append(Mistake(name, hint, fn, detect=own))
     named = {(f, entry[0]) for f, listed in hints.items() for entry in listed}
     problems += [f"{f}: wrong version {n!r} ({getattr(wrong[(f, n)], '__name__', '?')}) has no hint"
                  for f, n in wrong if (f, n) not in named]

@@ -24,7 +24,7 @@ sys.path.insert(0, str(ROOT))
 
 from autograder import runner, specs  # noqa: E402
 from autograder.sandbox import Limits  # noqa: E402
-from autograder.specs import ex04  # noqa: E402
+from autograder.specs.ex04 import answers as ex04_answers, public as ex04_public  # noqa: E402
 from autograder.specs.base import Raised  # noqa: E402
 
 NOTEBOOK = ROOT / "solutions" / "04_cozmo_forward_kinematics.ipynb"
@@ -60,12 +60,12 @@ def test_footprint_box_is_the_hand_computed_rectangle_whatever_the_joints(soluti
     # 95 x 60 mm centred on cor, which is 19 mm behind the base origin: x from −19 − 47.5 to −19 + 47.5
     import kinelib.robots
     assert kinelib.robots.COZMO_FOOTPRINT == (95.0, 60.0)
-    assert sorted(map(tuple, ex04.FOOTPRINT_CORNERS)) == [(-47.5, -30.0, 0.0), (-47.5, 30.0, 0.0),
+    assert sorted(map(tuple, ex04_public.FOOTPRINT_CORNERS)) == [(-47.5, -30.0, 0.0), (-47.5, 30.0, 0.0),
                                                           (47.5, -30.0, 0.0), (47.5, 30.0, 0.0)]
     by_hand = [[-66.5, -30.0, 0.0], [28.5, 30.0, 0.0]]
     for shoulder, head in [(0.0, 0.0), (0.7, -0.4)]:
-        assert np.allclose(ex04.expected_bounding_box({"cor": ex04.FOOTPRINT_CORNERS}, shoulder, head), by_hand)
-        assert np.allclose(solution["bounding_box"]({"cor": ex04.FOOTPRINT_CORNERS}, shoulder, head), by_hand)
+        assert np.allclose(ex04_answers.expected_bounding_box({"cor": ex04_public.FOOTPRINT_CORNERS}, shoulder, head), by_hand)
+        assert np.allclose(solution["bounding_box"]({"cor": ex04_public.FOOTPRINT_CORNERS}, shoulder, head), by_hand)
     # the text's example says the same numbers
     assert "[[−66.5, −30, 0], [28.5, 30, 0]]" in markdown()
 
@@ -84,8 +84,8 @@ def test_the_mistakes_helper_without_a_slip_is_kinelib_s_cozmo():
     import kinelib.robots
     robot = kinelib.robots.cozmo()
     rng = np.random.default_rng(4)
-    for shoulder, head in zip(rng.uniform(*ex04.SHOULDER_LIMITS, 4), rng.uniform(*ex04.HEAD_LIMITS, 4)):
-        frames = ex04._frames(shoulder, head)
+    for shoulder, head in zip(rng.uniform(*ex04_public.SHOULDER_LIMITS, 4), rng.uniform(*ex04_public.HEAD_LIMITS, 4)):
+        frames = ex04_answers._frames(shoulder, head)
         for name, T in frames.items():
             assert np.allclose(T, robot.transform(name, "base", {"shoulder": shoulder, "head": head}), atol=1e-12)
 
@@ -94,7 +94,7 @@ def test_solution_takes_points_as_lists_tuples_or_an_n_by_3_array(solution):
     rng = np.random.default_rng(0)
     pts = rng.uniform(-30, 30, (5, 3))
     box = solution["bounding_box"]({"camera": pts, "head": [tuple(p) for p in pts]}, 0.3, 0.2)
-    assert np.allclose(box, ex04.expected_bounding_box({"camera": pts.tolist(), "head": pts.tolist()}, 0.3, 0.2))
+    assert np.allclose(box, ex04_answers.expected_bounding_box({"camera": pts.tolist(), "head": pts.tolist()}, 0.3, 0.2))
 
 
 # ----------------------------------------------------------------------------- cases that catch the rules
@@ -115,21 +115,21 @@ def test_lift_angle_cases_cover_both_ends_just_outside_and_far_outside(seed):
 @pytest.mark.parametrize("seed", SEEDS)
 def test_angle_cases_reach_both_joint_limits(seed):
     cases = SPEC.cases(seed)
-    for name, limits in [("lift_height", ex04.SHOULDER_LIMITS), ("lift_attach_in_cor", ex04.SHOULDER_LIMITS),
-                         ("camera_in_base", ex04.HEAD_LIMITS)]:
+    for name, limits in [("lift_height", ex04_public.SHOULDER_LIMITS), ("lift_attach_in_cor", ex04_public.SHOULDER_LIMITS),
+                         ("camera_in_base", ex04_public.HEAD_LIMITS)]:
         angles = [a for (a,) in cases[name]]
         assert min(angles) == limits[0] and max(angles) == limits[1], name
 
 
 @pytest.mark.parametrize("seed", SEEDS)
 def test_bounding_box_hidden_cases_use_every_frame_and_the_footprint(seed):
-    hidden = SPEC.cases(seed)["bounding_box"][len(ex04._BOX_PUBLIC):]
-    assert {f for parts, _, _ in hidden for f in parts} == set(ex04.FRAMES)
-    assert any(parts.get("cor") == ex04.FOOTPRINT_CORNERS for parts, _, _ in hidden)
+    hidden = SPEC.cases(seed)["bounding_box"][len(ex04_public.BOX_PUBLIC):]
+    assert {f for parts, _, _ in hidden for f in parts} == set(ex04_public.FRAMES)
+    assert any(parts.get("cor") == ex04_public.FOOTPRINT_CORNERS for parts, _, _ in hidden)
 
 
 def test_public_bounding_box_cases_use_every_frame():
-    assert {f for parts, _, _ in ex04._BOX_PUBLIC for f in parts} == set(ex04.FRAMES)
+    assert {f for parts, _, _ in ex04_public.BOX_PUBLIC for f in parts} == set(ex04_public.FRAMES)
 
 
 @pytest.mark.parametrize("seed", SEEDS)

@@ -26,7 +26,8 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
 from autograder import results, scoring, specs, wire  # noqa: E402
-from autograder.specs import ex04, ex06  # noqa: E402
+from autograder.specs import ex06  # noqa: E402
+from autograder.specs.ex04 import answers as ex04_answers  # noqa: E402
 
 
 def solution_namespace(name):
@@ -78,7 +79,7 @@ def test_ex02_solution_full_marks_in_process(ex02_solution, name):
                          ids=[f"{g.name}-{m.name}" for g in EX02.functions for m in g.mistakes])
 def test_ex02_mistake_named_in_process(name, k):
     g = EX02.function(name)
-    r = grade_symbolic(g, g.mistakes[k].wrong)
+    r = grade_symbolic(g, inspect.unwrap(g.mistakes[k].wrong))   # the sympy function, not its numbers
     assert r.mistake == g.mistakes[k].name, r.output
     assert g.mistakes[k].hint in r.output
     # an answer in the notebook's own symbols passes the public case (its symbols' names), no other
@@ -158,11 +159,11 @@ def test_ex06_arm_solutions_are_kinelib_branches():
 
 
 def test_ex04_references_match_robots_md():
-    cam = ex04.expected_camera_in_base(0.0)
+    cam = ex04_answers.expected_camera_in_base(0.0)
     assert np.allclose(cam[:3, 3], [5, 0, 27.5]) and np.allclose(cam[:3, 2], [1, 0, 0])
-    lift = ex04.expected_lift_attach_in_cor(0.0)
+    lift = ex04_answers.expected_lift_attach_in_cor(0.0)
     assert np.allclose(lift[:3, 3], [27 + 19, 0, 21])
-    box = ex04.expected_bounding_box({"lift_attach": [[0, 0, 0]]}, 0.0, 0.0)
+    box = ex04_answers.expected_bounding_box({"lift_attach": [[0, 0, 0]]}, 0.0, 0.0)
     assert np.allclose(box, [[27, 0, 21], [27, 0, 21]])
 
 
