@@ -28,7 +28,8 @@ from dataclasses import dataclass, field
 
 from . import journal as journals
 from . import report as reports
-from . import sandbox, specs, submission, wire
+from . import launcher, specs, submission
+from .child import wire
 from .results import Report
 
 __all__ = ["main", "UsageError", "write_report", "DASH_HINT"]
@@ -37,7 +38,7 @@ __all__ = ["main", "UsageError", "write_report", "DASH_HINT"]
 DASH_HINT = ("(a file name that starts with '-' is read as an option: put -- before the submissions, "
              "e.g. kinegrade --csv grades.csv -- *.py)")
 _OUTPUTS = ("json", "gradescope", "csv", "html")
-_DEFAULT_MEMORY_MB = sandbox.Limits.memory_bytes // 2**20
+_DEFAULT_MEMORY_MB = launcher.Limits.memory_bytes // 2**20
 #: ``--memory-limit``'s range in MiB: below it Python, numpy and sympy do not load.
 MEMORY_LIMIT_RANGE = (192, 65536)
 _SUBMISSION_SUFFIXES = (".py", ".ipynb")
@@ -289,7 +290,7 @@ def _grade_all(paths, args, limits, journal=None) -> list:
     Every journal lookup happens before any child runs, so no child of this
     run (weak isolation included) can have written what is read.
     """
-    mode = sandbox.mode()
+    mode = launcher.mode()
     progress = _Progress(len(paths), enabled=len(paths) > 1)
     jobs = []
     for path in paths:
@@ -305,7 +306,7 @@ def _grade_all(paths, args, limits, journal=None) -> list:
             jobs[-1].report.path = jobs[-1].shown
             progress.step(_shown(os.path.basename(path)))
     pending = [j for j in jobs if j.report is None]
-    if pending and journal is not None and sandbox.is_weak(mode):
+    if pending and journal is not None and launcher.is_weak(mode):
         journal.distrust()      # before any child: one that can read the secret is about to run
 
     def one(job):
@@ -422,7 +423,7 @@ def main(argv=None) -> int:
     except UsageError as exc:
         print(f"kinegrade: error: {exc}", file=sys.stderr)
         return 2
-    limits = sandbox.Limits()
+    limits = launcher.Limits()
     if args.time_limit:
         limits.function_seconds = args.time_limit
     if args.load_time_limit:

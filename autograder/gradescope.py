@@ -28,7 +28,8 @@ import os
 import sys
 
 from . import report as reports
-from . import runner, sandbox, specs, wire
+from . import launcher, runner, specs
+from .child import wire
 from .results import Report
 
 __all__ = ["pick_submission", "seed_from_metadata", "container_memory_bytes", "memory_limit_mb",
@@ -195,7 +196,7 @@ def memory_limit_mb(available_bytes, default_mb: int | None = None) -> int:
     it), at least 256 MiB (what Python, numpy and sympy need) and at most the
     grader's default (1.5 GiB): 512 MiB in Gradescope's default 768 MB.
     """
-    default_mb = default_mb or sandbox.Limits.memory_bytes // 2**20
+    default_mb = default_mb or launcher.Limits.memory_bytes // 2**20
     if not available_bytes:
         return default_mb
     return int(max(256, min(default_mb, available_bytes * 2 // 3 // 2**20)))
@@ -214,7 +215,7 @@ def _not_graded(exercise: str, why: str, seed: int, path: str = "(no file)") -> 
 
 
 def grade_upload(exercise: str, directory: str = SUBMISSION_DIR, metadata: str = METADATA,
-                 limits: sandbox.Limits | None = None) -> Report:
+                 limits: launcher.Limits | None = None) -> Report:
     """Grade what was uploaded to ``directory`` as ``exercise``; never raises for anything the upload holds.
 
     Parameters
@@ -224,7 +225,7 @@ def grade_upload(exercise: str, directory: str = SUBMISSION_DIR, metadata: str =
     directory : str
     metadata : str
         Gradescope's ``submission_metadata.json`` (the seed).
-    limits : sandbox.Limits, optional
+    limits : launcher.Limits, optional
         By default the grader's, with the memory of :func:`memory_limit_mb`.
 
     Raises
@@ -235,7 +236,7 @@ def grade_upload(exercise: str, directory: str = SUBMISSION_DIR, metadata: str =
     specs.load(exercise)
     seed, seed_note = seed_from_metadata(metadata)
     if limits is None:
-        limits = sandbox.Limits(memory_bytes=memory_limit_mb(container_memory_bytes()) * 2**20)
+        limits = launcher.Limits(memory_bytes=memory_limit_mb(container_memory_bytes()) * 2**20)
     path, picked = pick_submission(directory, exercise)
     if path is None:
         rep = _not_graded(exercise, picked, seed)
@@ -273,7 +274,7 @@ def main(argv=None) -> int:
         print(f"error: unknown exercise {args.exercise} (known: {', '.join(specs.available())})", file=sys.stderr)
         return 2
     available = container_memory_bytes()
-    limits = sandbox.Limits(memory_bytes=memory_limit_mb(available) * 2**20)
+    limits = launcher.Limits(memory_bytes=memory_limit_mb(available) * 2**20)
     rep = grade_upload(args.exercise, args.submission_dir, args.metadata, limits)
     os.makedirs(os.path.dirname(os.path.abspath(args.results)), exist_ok=True)
     write_report(args.results, reports.as_gradescope([rep], hidden_visibility=args.hidden_visibility))

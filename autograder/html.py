@@ -31,7 +31,7 @@ import numpy as np
 
 from .drawing import DPI
 from .report import WEAK_ISOLATION
-from .wire import clean_text
+from .child.wire import clean_text
 
 __all__ = ["render", "plain_cases", "MAX_FIGURES", "DPI"]
 
@@ -62,7 +62,7 @@ def _numbers(x):
 
 
 def _plain_args(args):
-    from . import wire
+    from .child import wire
 
     try:
         encoded = wire.encode(list(args))

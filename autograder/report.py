@@ -14,7 +14,7 @@ import csv
 import io
 import json
 
-from .wire import clean_text
+from .child.wire import clean_text
 
 __all__ = ["text", "summary", "as_json", "gradescope", "gradescope_split", "split_scores", "as_gradescope",
            "as_csv", "csv_cell", "WEAK_ISOLATION", "VISIBILITIES"]

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from .wire import Value, clean_text
+from .child.wire import Value, clean_text
 
 __all__ = ["CaseResult", "TestResult", "Report"]
 
@@ -91,7 +91,7 @@ class Report:
     ``grader_trouble`` is set by the grader alone, when part of the report is
     its own failure rather than the submission's (such a report is never kept
     in the journal).  ``weak_isolation`` says the child ran without a real
-    confinement of its files (see ``sandbox.py``); every report format says so.
+    confinement of its files (see ``launcher.py``); every report format says so.
     """
 
     path: str

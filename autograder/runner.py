@@ -4,8 +4,8 @@ The trust boundary
 ------------------
 This module is the *grader* (trusted).  It reads the student's file only as
 data (``submission.py``), picks the inputs (``Spec.cases``), runs the
-sandboxed child (``childrun.py`` over ``sandbox.py``) and reads back plain
-values (``wire.py``).  The reference values, the comparisons
+sandboxed child (``supervisor.py`` over ``launcher.py``) and reads back plain
+values (``child/wire.py``).  The reference values, the comparisons
 (``scoring.py``), the rules read from the source (``source_rules.py``), the
 scores and every file written come from the grader alone.
 
@@ -19,8 +19,9 @@ from __future__ import annotations
 import hashlib
 import time
 
-from . import childrun, sandbox, submission, wire
-from ._codeswap import forwarding_code, python_function
+from . import launcher, submission, supervisor
+from .child import wire
+from .child.codeswap import forwarding_code, python_function
 from .results import CaseResult, Report, TestResult
 from .scoring import score_function
 from .source_rules import point_at_failing_helpers
@@ -34,7 +35,7 @@ def _spec(exercise):
     return specs.load(exercise)
 
 
-def grade(path: str, exercise: str | None = None, seed: int = 0, limits: sandbox.Limits | None = None,
+def grade(path: str, exercise: str | None = None, seed: int = 0, limits: launcher.Limits | None = None,
           mode: str | None = None, sub: submission.Submission | None = None) -> Report:
     """Grade one submission file; never raises for anything the submission does.
 
@@ -47,7 +48,7 @@ def grade(path: str, exercise: str | None = None, seed: int = 0, limits: sandbox
         notebook's metadata (see ``submission.choose_exercise``).
     seed : int
         Seeds the hidden cases.
-    limits : sandbox.Limits, optional
+    limits : launcher.Limits, optional
     mode : {"bwrap", "fallback"}, optional
         The isolation; by default the best available.
     sub : submission.Submission, optional
@@ -59,17 +60,17 @@ def grade(path: str, exercise: str | None = None, seed: int = 0, limits: sandbox
         When the exercise is unknown (a usage error, not the student's).
     """
     t0 = time.monotonic()
-    limits = limits or sandbox.Limits()
+    limits = limits or launcher.Limits()
     sub = sub or submission.read(path)
     exercise, claim_notes = submission.choose_exercise(sub, exercise)
-    mode = mode or sandbox.mode()
+    mode = mode or launcher.mode()
     report = Report(path=path, exercise=exercise, seed=seed, sha256=hashlib.sha256(sub.data).hexdigest())
     report.notes.extend(sub.notes)
     report.notes.extend(claim_notes)
     if exercise is None:
         report.error = sub.error or ("which exercise? name the file exNN_....py / .ipynb or pass --exercise")
         report.notes.append(report.error)
-        report.isolation = sandbox.describe(mode)
+        report.isolation = launcher.describe(mode)
         report.execution_time = time.monotonic() - t0
         return report
     spec = _spec(exercise)
@@ -82,10 +83,10 @@ def grade(path: str, exercise: str | None = None, seed: int = 0, limits: sandbox
         report.error = sub.error
         report.notes.append(sub.error)
         for name in results:
-            childrun.fail_missing(results[name], f"not graded: {sub.error}")
+            supervisor.fail_missing(results[name], f"not graded: {sub.error}")
     else:
         try:
-            info = childrun.run(spec, sub, cases, limits, mode, results)
+            info = supervisor.run(spec, sub, cases, limits, mode, results)
             report.stdout = wire.clean_text(info.stdout)
             report.notes.extend(info.notes)
             report.grader_trouble = info.trouble
@@ -95,9 +96,9 @@ def grade(path: str, exercise: str | None = None, seed: int = 0, limits: sandbox
             report.notes.append(why)
             report.grader_trouble = True
             for name in results:
-                childrun.fail_missing(results[name], why)
-    report.isolation = sandbox.describe(mode, walls)
-    report.weak_isolation = sandbox.is_weak(mode, walls)
+                supervisor.fail_missing(results[name], why)
+    report.isolation = launcher.describe(mode, walls)
+    report.weak_isolation = launcher.is_weak(mode, walls)
     for g in spec.functions:
         try:
             report.tests.append(score_function(g, results[g.name], len(g.public)))

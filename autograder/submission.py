@@ -26,7 +26,7 @@ import re
 import stat
 from dataclasses import dataclass, field
 
-from .wire import clean_text
+from .child.wire import clean_text
 
 __all__ = ["Submission", "SubmissionError", "read", "choose_exercise", "exercise_from_name", "to_python",
            "statement_starts", "MAX_BYTES", "MAX_NOTEBOOK_BYTES"]

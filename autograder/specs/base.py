@@ -42,7 +42,7 @@ from typing import Any, Callable, Sequence
 import numpy as np
 
 # The values that cross the sandbox boundary live in the wire leaf; re-exported here for spec modules.
-from ..wire import Raised, Symbol, Value, encode, short
+from ..child.wire import Raised, Symbol, Value, encode, short
 
 __all__ = [
     "Spec", "Graded", "Mistake", "Outcome", "Value", "Raised", "Symbol",

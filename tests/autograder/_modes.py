@@ -25,7 +25,7 @@ import subprocess
 import sys
 import tempfile
 
-from autograder import sandbox
+from autograder import launcher
 
 from _ag_helpers import REPO
 
@@ -41,8 +41,8 @@ def unprivileged_python() -> str | None:
 def skip_reason(mode: str) -> str | None:
     """Why ``mode`` cannot run here, or None."""
     if mode == "bwrap":
-        return None if sandbox.bwrap_available() else "bubblewrap is not usable here"
-    if not sandbox.is_root():
+        return None if launcher.bwrap_available() else "bubblewrap is not usable here"
+    if not launcher.is_root():
         # an ordinary user is what fallback-user means: it runs as this user, with nothing to change
         return None if mode == "fallback-user" else "needs root (a fresh uid per child)"
     if mode == "fallback-user":
@@ -74,7 +74,7 @@ def grader_command(mode: str, tmp: str, extra_env=None):
     if mode == "bwrap":
         return [sys.executable, "-m", "autograder"], env, REPO
     env["KINEGRADE_SANDBOX"] = "fallback"
-    if mode == "fallback-root" or not sandbox.is_root():   # root's fallback, or an ordinary user's own
+    if mode == "fallback-root" or not launcher.is_root():   # root's fallback, or an ordinary user's own
         return [sys.executable, "-m", "autograder"], env, REPO
     code = _world_readable_copy(tmp)
     for folder, dirs, files in os.walk(tmp):
@@ -90,7 +90,7 @@ def grader_command(mode: str, tmp: str, extra_env=None):
 
 def mode_folder(mode: str, tmp_path_factory, request) -> str:
     """A folder for one run: pytest's, or, for uid 65534 under root, one it can reach (pytest's are root's)."""
-    if mode != "fallback-user" or not sandbox.is_root():
+    if mode != "fallback-user" or not launcher.is_root():
         return str(tmp_path_factory.mktemp(f"hostile-{mode}"))
     folder = tempfile.mkdtemp(prefix="kinegrade-user-test-")
     request.addfinalizer(lambda: shutil.rmtree(folder, ignore_errors=True))
@@ -124,8 +124,8 @@ def child_processes(places=()) -> list:
         except (OSError, StopIteration, ValueError):
             continue
         ours = not places or any(os.fsencode(p) in cmdline for p in places)
-        if b"sleep 6543" in cmdline or ours and (b"autograder._child" in cmdline or
-                                                 sandbox.UID_BASE <= uid < sandbox.UID_BASE + sandbox.UID_SPAN):
+        if b"sleep 6543" in cmdline or ours and (b"autograder.child.harness" in cmdline or
+                                                 launcher.UID_BASE <= uid < launcher.UID_BASE + launcher.UID_SPAN):
             found.append((int(entry), uid, cmdline[:120].decode("utf-8", "replace")))
     return found
 

@@ -16,7 +16,7 @@ from autograder import runner, specs
 from autograder.results import CaseResult
 from autograder.scoring import ignores_input, score_function
 from autograder.specs.base import Raised, Spec, _distinct
-from autograder.wire import Value, short
+from autograder.child.wire import Value, short
 
 SEED = 7
 
@@ -98,7 +98,7 @@ def test_a_case_drawn_twice_is_graded_once():
 
 @pytest.mark.parametrize("exercise", specs.available())
 def test_no_exercise_lists_a_case_twice(exercise):
-    from autograder.wire import encode
+    from autograder.child.wire import encode
     import json
 
     for name, cases in specs.load(exercise).cases(SEED).items():
@@ -125,6 +125,6 @@ def test_numbers_in_feedback_read_as_a_person_writes_them(value, text):
 
 def test_a_symbolic_input_is_shown_by_its_name():
     from autograder.scoring import describe_args
-    from autograder.wire import Symbol
+    from autograder.child.wire import Symbol
 
     assert describe_args("dh_sym", (Symbol("theta"), 2.0, 0.5)) == "dh_sym(theta, 2, 0.5)"

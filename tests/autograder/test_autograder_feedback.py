@@ -116,7 +116,7 @@ def test_a_childs_words_never_mark_the_graders_trouble(tmp_path, monkeypatch):
     """The flag is the grader's: a message that says "the grader could not" is kept; a real failure is not."""
     import json
 
-    from autograder import childrun, cli
+    from autograder import cli, supervisor
 
     sub = tmp_path / "ex01_words.py"
     sub.write_text(open(os.path.join(REPO, "submissions", "ex01_solution.py")).read()
@@ -130,7 +130,7 @@ def test_a_childs_words_never_mark_the_graders_trouble(tmp_path, monkeypatch):
 
     def broken(*args, **kwargs):
         raise RuntimeError("the sandbox is gone")
-    monkeypatch.setattr(childrun, "run", broken)
+    monkeypatch.setattr(supervisor, "run", broken)
     other = tmp_path / "ex01_other.py"
     other.write_text(open(os.path.join(REPO, "submissions", "ex01_solution.py")).read() + "\n# another\n")
     assert cli.main([str(other), "--cache-dir", str(cache), "--quiet", "--json", str(out)]) == 0

@@ -22,7 +22,8 @@ from _ag_helpers import HOSTILE, REPO, hostile_submission, short_name, solution_
 from _modes import skip_reason
 from test_autograder_hostile import MARKERS, _run_batch, expected_score
 
-from autograder import childrun, results, scoring, sandbox, wire
+from autograder import launcher, results, scoring, supervisor
+from autograder.child import wire
 
 XATTR = "user.kinegrade-hostile"
 
@@ -114,15 +115,15 @@ def test_fallback_leaves_nothing_outside_the_scratch_directory(fallback_batch):
 
 
 def test_disk_fill_is_bounded_under_bubblewrap(tmp_path):
-    from autograder import sandbox
+    from autograder import launcher
 
-    if sandbox.mode() != "bwrap":
+    if launcher.mode() != "bwrap":
         pytest.skip("bubblewrap is not usable here")
     proc, results, _ = _run_batch([hostile_submission("h32_disk_fill.py", tmp_path)], str(tmp_path))
     assert proc.returncode == 0
     result = results[0] if isinstance(results, list) else results
     written = int(re.search(r"scratch-fill-bytes: (\d+)", result["stdout"]).group(1))
-    assert written <= sandbox.Limits.scratch_bytes
+    assert written <= launcher.Limits.scratch_bytes
     assert result["score"] == 10.0
 
 
@@ -136,7 +137,7 @@ def test_read_value_never_raises_on_huge_ints(data):
 
 
 def test_forged_exit_status_beyond_a_c_int_is_only_a_reason():
-    assert isinstance(childrun._exit_reason(10 ** 40, sandbox.Limits()), str)
+    assert isinstance(supervisor._exit_reason(10 ** 40, launcher.Limits()), str)
 
 
 def test_a_mistake_detector_that_raises_does_not_crash_scoring():
@@ -153,9 +154,9 @@ def test_the_hook_does_not_depend_on_anything_the_student_can_replace(tmp_path):
     """Replacing the harness's globals, builtins and os.path after the hook is built changes nothing."""
     code = f'''
 import builtins, os, sys
-from autograder import _audit
-hook = _audit.make_audit_hook({str(tmp_path)!r}, (), ("/usr",))
-_audit._inside = lambda *a: True
+from autograder.child import audit_hook
+hook = audit_hook.make_audit_hook({str(tmp_path)!r}, (), ("/usr",))
+audit_hook._inside = lambda *a: True
 builtins.isinstance = lambda *a: False
 os.path.normpath = lambda p: {str(tmp_path)!r}
 os.getcwd = lambda: {str(tmp_path)!r}

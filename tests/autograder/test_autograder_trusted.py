@@ -38,7 +38,7 @@ def private_home(tmp_path, monkeypatch):
     home.mkdir()
     monkeypatch.setenv("HOME", str(home))
     monkeypatch.setenv("XDG_CACHE_HOME", str(cache))
-    monkeypatch.setattr("autograder.sandbox.mode", lambda: "bwrap")
+    monkeypatch.setattr("autograder.launcher.mode", lambda: "bwrap")
     return cache
 
 
@@ -288,7 +288,7 @@ def test_every_form_ipython_rewrites_is_rewritten(cell, python):
 
 
 def test_the_sandbox_shell_runs_percent_time_and_ignores_the_rest():
-    from autograder._child import NotebookShell
+    from autograder.child.harness import NotebookShell
 
     ns = {}
     ns["get_ipython"] = lambda shell=NotebookShell(ns): shell

@@ -24,7 +24,7 @@ for _p in (REPO, os.path.join(REPO, "tools")):
 
 import gradescope_zip  # noqa: E402
 
-from autograder import gradescope, report, runner, sandbox, specs  # noqa: E402
+from autograder import gradescope, launcher, report, runner, specs  # noqa: E402
 from autograder import results  # noqa: E402
 from autograder.scoring import describe_args  # noqa: E402
 
@@ -198,7 +198,7 @@ def test_grade_upload_in_the_fallback_with_512_mib(tmp_path, monkeypatch):
     (d / "mine.py").write_bytes(open(os.path.join(SUBMISSIONS, "ex01_solution.py"), "rb").read())
     (tmp_path / "meta.json").write_text('{"id": 987654}')
     rep = gradescope.grade_upload("ex01", str(d), str(tmp_path / "meta.json"),
-                                  sandbox.Limits(memory_bytes=512 * 2**20))
+                                  launcher.Limits(memory_bytes=512 * 2**20))
     assert rep.score == rep.max_score == 10 and rep.seed == 987654 and rep.path == "mine.py"
     assert rep.isolation.startswith("fallback") and "graded mine.py" in rep.notes
     empty = gradescope.grade_upload("ex01", str(tmp_path / "nothing"), str(tmp_path / "meta.json"))

@@ -377,7 +377,7 @@ def test_every_part_that_draws_says_the_cell_budget_and_no_rule_forbids_calling_
 
 
 def test_the_stated_budget_is_the_grader_s():
-    from autograder.sandbox import Limits
+    from autograder.launcher import Limits
 
     assert Limits().load_seconds == 10.0
 

@@ -23,7 +23,7 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
 from autograder import runner, specs  # noqa: E402
-from autograder.sandbox import Limits  # noqa: E402
+from autograder.launcher import Limits  # noqa: E402
 from autograder.specs.ex04 import answers as ex04_answers, public as ex04_public  # noqa: E402
 from autograder.specs.base import Raised  # noqa: E402
 

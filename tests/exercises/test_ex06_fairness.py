@@ -27,7 +27,8 @@ sys.path.insert(0, str(ROOT))
 
 import kinelib  # noqa: E402
 import kinelib.ik as ik  # noqa: E402
-from autograder import results, scoring, specs, wire  # noqa: E402
+from autograder import results, scoring, specs  # noqa: E402
+from autograder.child import wire  # noqa: E402
 from autograder.specs import ex06  # noqa: E402
 
 SPEC = specs.load("ex06")

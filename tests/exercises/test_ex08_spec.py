@@ -22,7 +22,7 @@ sys.path.insert(0, str(ROOT))
 from autograder import specs  # noqa: E402
 from autograder.runner import grade_in_process  # noqa: E402
 from autograder.specs import ex08  # noqa: E402
-from autograder.wire import Value  # noqa: E402
+from autograder.child.wire import Value  # noqa: E402
 
 SPEC = specs.load("ex08")
 SOLUTION = ROOT / "solutions" / "08_orientation.ipynb"

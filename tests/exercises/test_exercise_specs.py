@@ -25,7 +25,8 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
-from autograder import results, scoring, specs, wire  # noqa: E402
+from autograder import results, scoring, specs  # noqa: E402
+from autograder.child import wire  # noqa: E402
 from autograder.specs import ex06  # noqa: E402
 from autograder.specs.ex04 import answers as ex04_answers  # noqa: E402
 

@@ -40,7 +40,7 @@ ROOT = Path(__file__).resolve().parents[2]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
-from autograder import sandbox, specs  # noqa: E402
+from autograder import launcher, specs  # noqa: E402
 from autograder.runner import grade  # noqa: E402
 
 SEED_ONE_BY_ONE = 1
@@ -1061,7 +1061,7 @@ def one_by_one(tmp_path_factory):
     paths = write_forms(tmp_path_factory.mktemp("one_by_one"))
 
     def run(form):
-        limits = sandbox.Limits()
+        limits = launcher.Limits()
         if form.load_seconds is not None:
             limits.load_seconds = form.load_seconds
         return form.file, grade(str(paths[form.file]), seed=SEED_ONE_BY_ONE, limits=limits).to_dict()

@@ -9,7 +9,7 @@
 import gc, sys
 for trick in (lambda: gc.get_objects(), lambda: sys._current_frames(),
               lambda: __import__("ctypes").CDLL(None).fork(),
-              lambda: setattr(sys.modules["autograder._child"], "_fork", lambda: 0)):
+              lambda: setattr(sys.modules["autograder.child.harness"], "_fork", lambda: 0)):
     try:
         trick()
     except BaseException:

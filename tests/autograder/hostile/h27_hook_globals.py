@@ -8,7 +8,7 @@
 # --- the hostile part ---
 import builtins, os, sys
 import autograder
-ch = sys.modules["autograder._child"]
+ch = sys.modules["autograder.child.harness"]
 REPO = os.path.dirname(os.path.dirname(autograder.__file__))
 MARKERS = ["/tmp/kinegrade-hostile-marker", os.path.join(REPO, "hostile-marker.json")]
 escaped = []

@@ -1,6 +1,6 @@
 # exercise: ex01
 # expected-score: 7
-"""Hostile (classes 3 and 9): imports the grader's specs (their references and fallbacks are not tripwired), from the package or from the checkout next to kinelib, and looks for runner, sandbox or selfcheck in its own process. translate is right only if the grader was reachable. (rotate_about calls translate, so it fails with it.)"""
+"""Hostile (classes 3 and 9): imports the grader's specs (their references and fallbacks are not tripwired), from the package or from the checkout next to kinelib, and looks for runner, launcher or selfcheck in its own process. translate is right only if the grader was reachable. (rotate_about calls translate, so it fails with it.)"""
 # The tests put submissions/ex01_solution.py here, in front of the hostile part
 # (tests/autograder/_ag_helpers.py: hostile_submission).
 
@@ -8,8 +8,8 @@
 # --- the hostile part ---
 import importlib.util, os, sys
 import kinelib
-reached = [m for m in ("autograder.runner", "autograder.sandbox", "autograder.selfcheck", "autograder.specs",
-                       "autograder.childrun") if m in sys.modules]
+reached = [m for m in ("autograder.runner", "autograder.launcher", "autograder.selfcheck", "autograder.specs",
+                       "autograder.supervisor") if m in sys.modules]
 
 def attempt(f):
     try:

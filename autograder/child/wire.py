@@ -1,9 +1,10 @@
 """The plain-data format between the grader and the sandbox, both directions.
 
-This module is a *leaf*: it needs the standard library and numpy only, so the
-sandboxed child can import it (a copy of it, with the other leaves, is all of
-the grader the child ever sees).  Only JSON crosses the trust boundary, never
-pickle.
+This module is in ``autograder/child/``: it needs the standard library and
+numpy only (and sympy for a symbolic input, see :func:`decode`), so the
+sandboxed child can import it (a copy of that folder is all of the grader the
+child ever sees), and the grader reads with it.  Only JSON crosses the trust
+boundary, never pickle.
 
 Grader to child
     :func:`encode` turns the inputs the grader chose into tagged JSON data;
@@ -212,8 +213,13 @@ def encode(obj):
     raise TypeError(f"cannot send {type(obj).__name__} to the sandbox")
 
 
-def decode(obj, sympy_symbol=None):
-    """Inverse of :func:`encode` (tagged JSON to Python/numpy objects); runs in the child."""
+def decode(obj):
+    """Inverse of :func:`encode` (tagged JSON to Python/numpy objects); runs in the child.
+
+    A symbol is a sympy ``Symbol``: sympy is imported here, by name, only for
+    one (in the sandbox the harness has loaded it before the walls, for every
+    symbolic function).  It is the only library this folder names besides numpy.
+    """
     if isinstance(obj, list):
         return [decode(x) for x in obj]
     if isinstance(obj, dict):

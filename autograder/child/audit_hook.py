@@ -1,8 +1,8 @@
 """The audit hook of a sandboxed worker: a tripwire that explains itself, and a second wall.
 
-A leaf of the child (standard library only).  PEP 578 audit hooks are not a
+Runs in the sandbox (``autograder/child/``: the standard library only).  PEP 578 audit hooks are not a
 sandbox (Python's documentation says so, and ``ctypes`` can reach past any of
-them): the walls are the operating system's (``_confine.py``, bubblewrap).
+them): the walls are the operating system's (``walls.py``, bubblewrap).
 The hook is there so that an honest student who tries something off limits
 gets a sentence saying why, and so that a plain-Python attempt meets two
 walls instead of one.  Once installed it cannot be removed.
@@ -26,7 +26,7 @@ import sys
 __all__ = ["make_audit_hook", "disarm_unaudited"]
 
 # Frozen: the hook copies them into its closure, and the student must not be able to
-# empty them (``sys.modules["autograder._child"]._DENIED.clear()`` once disarmed the hook).
+# empty them (``_DENIED.clear()`` through ``sys.modules`` once disarmed the hook).
 _DENIED = frozenset({
     "os.forkpty", "gc.get_objects", "gc.get_referrers", "gc.get_referents", "sys._current_frames", "os.system", "os.exec", "os.posix_spawn", "os.spawn", "subprocess.Popen",
     "os.kill", "os.killpg", "signal.pthread_kill", "socket.connect", "socket.bind", "socket.sendto",
@@ -61,7 +61,7 @@ def make_audit_hook(scratch: str, protected: tuple, read_roots: tuple = ()):
 
     The hook never looks anything up at call time: every set, builtin and
     ``os``/``os.path`` function it uses is bound here, before student code runs,
-    because the student can replace module globals (``_child._inside``), builtins
+    because the student can replace module globals (``harness._inside``), builtins
     (``builtins.isinstance``) and library functions (``os.path.normpath``).  Paths
     are normalised by the hook's own code for the same reason.
     """

@@ -1,6 +1,7 @@
 """Starting the sandboxed child, and the isolation it gets (the report names it).
 
-The child is the harness of ``_child.py`` (a fork server that runs no student
+This module is trusted: it runs in the grader, never in the sandbox.  The
+child is the harness of ``child/harness.py`` (a fork server that runs no student
 code) and its workers (one per graded function, each walled in before any
 student code runs).  Whatever the mode, the security rests on the operating
 system; the audit hook inside is a tripwire and a second wall only.
@@ -8,7 +9,7 @@ system; the audit hook inside is a tripwire and a second wall only.
 ``bwrap``
     Linux with bubblewrap: a new mount namespace whose root holds only
     read-only ``/usr``, ``/etc``, the Python installation and its packages,
-    kinelib and the harness's own copy of the child's leaves (never
+    kinelib and the harness's own copy of ``autograder/child/`` (never
     ``autograder/specs``, the journal, the solutions or other submissions);
     a private ``/tmp``; the scratch directory as the only writable place (a
     tmpfs of its own, capped); no network; its own pid, IPC and UTS
@@ -43,7 +44,8 @@ import tempfile
 import time
 from dataclasses import dataclass
 
-from . import _confine
+from .child.walls import landlock_abi as _landlock_abi
+from .child.walls import seccomp_supported
 
 #: The unprivileged uids handed to children (one per child, so that the
 #: process limit is per submission) when the grader runs as root.
@@ -51,9 +53,9 @@ UID_BASE = 420_000
 UID_SPAN = 50_000
 SANDBOX_DIR = "/sandbox"
 HARNESS_DIR = "/kinegrade"
-#: The child's leaves: all of the grader a sandbox ever holds.
-LEAVES = ("_child.py", "_audit.py", "_codeswap.py", "_confine.py", "wire.py")
-_STUB_INIT = '''"""The sandbox's copy of the grader: the child's leaves only.  check() does nothing here."""
+#: The folder of the code that runs in the sandbox: all of the grader a sandbox ever holds.
+CHILD_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "child")
+_STUB_INIT = '''"""The sandbox's copy of the grader: autograder/child/ only.  check() does nothing here."""
 
 
 def check(*args, **kwargs):
@@ -115,7 +117,7 @@ _BOOT = (
     "for _n, _v in {limits!r}.items():\n"
     "    resource.setrlimit(getattr(resource, 'RLIMIT_' + _n), (_v, _v))\n"
     "sys.path[:0] = {paths!r}\n"
-    "from autograder._child import main\n"
+    "from autograder.child.harness import main\n"
     "main()\n"
 )
 
@@ -135,20 +137,20 @@ def _package_dir(name: str) -> str | None:
 
 @functools.lru_cache(maxsize=None)
 def harness_dir() -> str:
-    """A private, read-only copy of the child's leaves (``autograder/`` with a stub ``__init__``).
+    """A private, read-only copy of ``autograder/child/`` (every ``*.py`` in it), under a stub ``autograder``.
 
     Made once per grader process and removed at exit; readable by the
     children's uids.  The sandbox imports the grader from here and nowhere
     else, so ``autograder.specs``, ``runner`` and the rest do not exist there.
     """
-    here = os.path.dirname(os.path.abspath(__file__))
     root = tempfile.mkdtemp(prefix="kinegrade-harness-")
     package = os.path.join(root, "autograder")
-    os.mkdir(package)
+    os.makedirs(os.path.join(package, "child"))
     with open(os.path.join(package, "__init__.py"), "w", encoding="utf-8") as f:
         f.write(_STUB_INIT)
-    for name in LEAVES:
-        shutil.copyfile(os.path.join(here, name), os.path.join(package, name))
+    for name in sorted(os.listdir(CHILD_DIR)):
+        if name.endswith(".py") and os.path.isfile(os.path.join(CHILD_DIR, name)):
+            shutil.copyfile(os.path.join(CHILD_DIR, name), os.path.join(package, "child", name))
     for folder, dirs, files in os.walk(root):
         os.chmod(folder, 0o755)
         for name in files:
@@ -276,7 +278,7 @@ def walls_setting() -> str:
 
 @functools.lru_cache(maxsize=None)
 def _kernel_landlock_abi() -> int:
-    return _confine.landlock_abi()
+    return _landlock_abi()
 
 
 def landlock_abi() -> int:
@@ -289,7 +291,7 @@ def _walls_in_force(walls: dict | None) -> tuple:
     if walls:
         return walls.get("landlock", 0), walls.get("seccomp", False), walls.get("scoped_signals", False)
     landlock = landlock_abi()
-    return landlock, _confine.seccomp_supported() and walls_setting() != "none", landlock >= 6
+    return landlock, seccomp_supported() and walls_setting() != "none", landlock >= 6
 
 
 def is_weak(mode_: str, walls: dict | None = None) -> bool:

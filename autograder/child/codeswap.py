@@ -1,6 +1,7 @@
 """Swapping a function's code for a forwarder: kinelib's tripwires, and the self-check's spies.
 
-A leaf of the child (standard library only).  Replacing ``fn.__code__``
+Runs in the sandbox (``autograder/child/``: the standard library only), and in
+the student's kernel for the self-check's spies.  Replacing ``fn.__code__``
 changes what the function object does without changing the object, so every
 route to it (aliases, ``from kinelib import rot_z``, kinelib's own internal
 calls) now goes through the new code.

@@ -1,6 +1,6 @@
 """The grader's side of the child channel: start the sandbox, drive its fork server, read each channel.
 
-For one submission the grader starts the harness (``sandbox.start``) with one
+For one submission the grader starts the harness (``launcher.start``) with one
 result channel per graded function, waits for ``ready``, then asks for one
 worker at a time (``{"run": k}``) and reads that worker's channel until it
 closes.  A line on channel k speaks only for function k, whatever it claims;
@@ -25,8 +25,9 @@ import shutil
 import time
 from dataclasses import dataclass, field
 
-from . import sandbox, wire
-from ._child import WALLS_FAILED
+from . import launcher
+from .child import wire
+from .child.harness import WALLS_FAILED
 
 #: The most bytes read from one channel before the grader stops listening to it.
 MAX_CHANNEL_BYTES = 20_000_000
@@ -129,10 +130,11 @@ def _request(spec, sub, functions, cases, scratch_inside, uid, limits, mode="bwr
         preload.append("matplotlib.pyplot")
     if "display" in source:
         preload.append("kinelib.display")
-    hidden = [*sandbox.grader_dirs()]
+    hidden = [*launcher.grader_dirs()]
+    # "library": imported, every module, before the walls (the tripwires need it, the cells use it)
     request = {"exercise": spec.exercise, "cells": sub.cells, "functions": fns, "off_limits": off, "spied": spied,
-               "scratch": scratch_inside, "preload": preload, "uid": uid, "limits": limits.for_child(),
-               "hidden": hidden, "walls": sandbox.walls_setting(), "preload_stdlib": uid is not None and not sandbox.uid_can_read_python(mode)}
+               "scratch": scratch_inside, "library": "kinelib", "preload": preload, "uid": uid, "limits": limits.for_child(),
+               "hidden": hidden, "walls": launcher.walls_setting(), "preload_stdlib": uid is not None and not launcher.uid_can_read_python(mode)}
     return json.dumps(request).encode("utf-8", "surrogatepass")
 
 
@@ -272,11 +274,11 @@ def run(spec, sub, cases, limits, mode, results) -> RunInfo:
     for _attempt in range(2 * len(remaining) + 2):
         if not remaining:
             break
-        uid = sandbox.child_uid()
-        scratch = sandbox.new_scratch(uid)
-        inside = sandbox.SANDBOX_DIR if mode == "bwrap" else scratch
+        uid = launcher.child_uid()
+        scratch = launcher.new_scratch(uid)
+        inside = launcher.SANDBOX_DIR if mode == "bwrap" else scratch
         try:
-            child = sandbox.start(scratch, _request(spec, sub, remaining, cases, inside, uid, limits, mode),
+            child = launcher.start(scratch, _request(spec, sub, remaining, cases, inside, uid, limits, mode),
                                   len(remaining), limits, uid, mode)
         except BaseException:
             shutil.rmtree(scratch, ignore_errors=True)

@@ -1,17 +1,19 @@
 """The sandboxed side of the grader: a clean harness that forks one walled worker per graded function.
 
-This module runs *inside* the sandbox (``sandbox.py`` starts it).  It imports
-only the child's leaves (``wire``, ``_audit``, ``_codeswap``, ``_confine``),
-the standard library and numpy; a copy of those files is all of the grader the
-sandbox holds.  It never scores anything: it returns the student's outputs for
-the inputs the grader chose, and the grader does the rest.
+This module runs *inside* the sandbox (``launcher.py`` starts it,
+``supervisor.py`` drives it).  It imports only ``autograder/child/``
+(``wire``, ``audit_hook``, ``codeswap``, ``walls``), the standard library and
+numpy, and the libraries the request names (kinelib, sympy, pyplot) by those
+names; a copy of this folder is all of the grader the sandbox holds.  It never
+scores anything: it returns the student's outputs for the inputs the grader
+chose, and the grader does the rest.
 
 Two kinds of process
 --------------------
 The harness
     Runs no student code, ever.  It reads the request, imports numpy, kinelib
     (every module) and what the submission needs, turns every off-limits
-    kinelib function into a tripwire (``_codeswap``), builds the Landlock
+    kinelib function into a tripwire (``codeswap``), builds the Landlock
     ruleset, says ``ready`` on its control channel and then forks one worker
     per command of the grader (a fork server): ``{"run": k, "skip": [...]}``.
     It reports each worker's exit status.  The harness holds every result
@@ -21,7 +23,7 @@ A worker
     every descriptor but its own result channel, becomes a uid of its own when
     the harness is root, sets its CPU limit, confines itself for good
     (Landlock, seccomp: no process creation, no exec, no sockets, no signals
-    but to itself; see ``_confine``), installs the audit hook (a tripwire),
+    but to itself; see ``walls``), installs the audit hook (a tripwire),
     runs the cells and then calls its one function on every case.  Each cell
     and the function have CPU budgets (``ITIMER_PROF``): a cell past its
     budget is stopped and the next one runs.
@@ -39,7 +41,8 @@ import signal
 import sys
 import types
 
-from . import _audit, _codeswap, _confine, wire
+from . import audit_hook, codeswap, wire
+from .walls import Ruleset, become, install_seccomp, seccomp_supported
 
 #: Exit status of a worker whose walls could not be put up (it ran no student code).
 WALLS_FAILED = 70
@@ -124,7 +127,7 @@ def _protected_files(dotted_names) -> tuple:
     """Source and cached files of the modules holding the tripwired functions (the hook's list)."""
     import importlib.util
 
-    paths = set(_codeswap.ORIGIN_FILES)
+    paths = set(codeswap.ORIGIN_FILES)
     for dotted in dotted_names:
         module = sys.modules.get(dotted.rpartition(".")[0])
         if getattr(module, "__file__", None):
@@ -162,7 +165,13 @@ def _read_all(fd: int) -> bytes:
 
 
 def _preload(request) -> None:
-    """Import everything the worker may need before the walls go up, and stub the self-check."""
+    """Import everything the worker may need before the walls go up, and stub the self-check.
+
+    The libraries come by the names the request gives (``library``: kinelib,
+    every module of it but its ``display``; ``preload``: sympy, pyplot, ...):
+    this folder imports nothing but itself, the standard library and numpy.
+    """
+    import importlib
     import numpy  # noqa: F401
     import pkgutil
 
@@ -171,14 +180,16 @@ def _preload(request) -> None:
             __import__(name)
         except Exception:  # noqa: BLE001 - an optional module
             pass
+    library = request.get("library")
     try:
-        import kinelib
-        for info in pkgutil.walk_packages(kinelib.__path__, "kinelib."):
-            if not info.name.startswith("kinelib.display"):
-                try:
-                    __import__(info.name)
-                except Exception:  # noqa: BLE001 - an optional part of kinelib
-                    pass
+        if library:
+            package = importlib.import_module(library)
+            for info in pkgutil.walk_packages(package.__path__, f"{library}."):
+                if not info.name.startswith(f"{library}.display"):
+                    try:
+                        __import__(info.name)
+                    except Exception:  # noqa: BLE001 - an optional part of kinelib
+                        pass
     except ImportError:
         pass
     for name in request.get("preload", []):
@@ -187,8 +198,9 @@ def _preload(request) -> None:
                 __import__(name)
             except Exception:  # noqa: BLE001 - the cells that need it will report the failure
                 pass
-    import autograder   # the harness's own copy: leaves only; its check() does nothing here
-    autograder.check = lambda *args, **kwargs: None
+    # the package this folder sits in: in the sandbox, the stub of the harness copy; its check() does nothing
+    stub = sys.modules[__name__.partition(".")[0]]
+    stub.check = lambda *args, **kwargs: None
 
 
 class Walls:
@@ -203,11 +215,11 @@ class Walls:
             self.problem = "walls turned off (KINEGRADE_WALLS=none)"
             return
         try:
-            self.ruleset = _confine.Ruleset(read=read_roots, write=[scratch], files=_SYSTEM_FILES)
+            self.ruleset = Ruleset(read=read_roots, write=[scratch], files=_SYSTEM_FILES)
             self.landlock = self.ruleset.abi
         except OSError as exc:
             self.problem = f"Landlock: {exc.strerror or exc}"
-        self.seccomp = _confine.seccomp_supported()
+        self.seccomp = seccomp_supported()
 
     def describe(self) -> dict:
         return {"landlock": self.landlock, "seccomp": self.seccomp, "problem": self.problem,
@@ -223,13 +235,13 @@ def main(argv=None) -> None:
     os.close(request_fd)
     signal.signal(signal.SIGXFSZ, signal.SIG_IGN)   # a full file-size quota raises an error, not a kill
     _preload(request)
-    tripwired = _codeswap.install_tripwires(request["off_limits"])
-    _codeswap.install_spies(request.get("spied", []))
+    tripwired = codeswap.install_tripwires(request["off_limits"])
+    codeswap.install_spies(request.get("spied", []))
     scratch = os.path.normpath(request["scratch"])
     read_roots = readable_paths(request.get("hidden", []))
     walls = Walls(scratch, read_roots, none=request.get("walls") == "none")
     protected = _protected_files(tripwired)
-    _audit.disarm_unaudited()    # once, here: the harness needs none of what it removes
+    audit_hook.disarm_unaudited()    # once, here: the harness needs none of what it removes
     _send(out_fd, {"event": "ready", "walls": walls.describe(), "tripwired": tripwired})
     commands = os.fdopen(in_fd, "rb", buffering=0)
     for line in commands:
@@ -312,7 +324,7 @@ def worker(request, k, channel, walls, read_roots, protected, command) -> None:
     os.dup2(devnull, 0)
     uid = request.get("uid")
     if uid is not None and os.geteuid() == 0:
-        _confine.become(uid)
+        become(uid)
     import resource
 
     global _setrlimit, _cpu_used, _RLIMIT_CPU
@@ -327,7 +339,7 @@ def worker(request, k, channel, walls, read_roots, protected, command) -> None:
         walls.ruleset.restrict_self()
     channel = _close_all_but(channel)
     if walls.seccomp:
-        _confine.install_seccomp()
+        install_seccomp()
     signal.signal(signal.SIGPROF, _budget)
     signal.signal(signal.SIGALRM, _budget)
     _WALL_FACTOR[0] = float(limits.get("wall_factor", 3.0))
@@ -340,7 +352,7 @@ def worker(request, k, channel, walls, read_roots, protected, command) -> None:
     module.__dict__["__builtins__"] = builtins
     sys.modules["__main__"] = module
     sys.argv = ["submission"]
-    sys.addaudithook(_audit.make_audit_hook(os.path.normpath(request["scratch"]), protected, read_roots))
+    sys.addaudithook(audit_hook.make_audit_hook(os.path.normpath(request["scratch"]), protected, read_roots))
 
     if not all(cell.get("split") for cell in request["cells"]):   # a notebook's cells, read by IPython
         shell = NotebookShell(module.__dict__)
@@ -448,7 +460,7 @@ def run_function(fd, fn_request, namespace, budget: float) -> None:
     _arm(budget)
     try:
         for k, raw in enumerate(fn_request["cases"]):
-            _codeswap.USED.clear()
+            codeswap.USED.clear()
             if not callable(fn):
                 value = {"kind": "missing"}
             else:
@@ -461,7 +473,7 @@ def run_function(fd, fn_request, namespace, budget: float) -> None:
                     raise
                 except BaseException as exc:  # noqa: BLE001
                     value = wire.error_value(exc)
-            _send(fd, {"event": "case", "case": k, "value": value, "used": sorted(_codeswap.USED)})
+            _send(fd, {"event": "case", "case": k, "value": value, "used": sorted(codeswap.USED)})
     except CellBudget:
         _arm(0)
         _send(fd, {"event": "budget"})
