@@ -20,7 +20,6 @@ import hashlib
 import io
 import os
 import sys
-import tempfile
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor, as_completed
@@ -32,7 +31,7 @@ from . import launcher, specs, submission
 from .child import wire
 from .results import Report
 
-__all__ = ["main", "UsageError", "write_report", "DASH_HINT"]
+__all__ = ["main", "UsageError", "DASH_HINT"]
 
 #: Said with every usage error: ``kinegrade *.py`` turns a file named ``--html=x.py`` into an option.
 DASH_HINT = ("(a file name that starts with '-' is read as an option: put -- before the submissions, "
@@ -334,28 +333,6 @@ def _grade_all(paths, args, limits, journal=None) -> list:
 # ----------------------------------------------------------------------------- output
 
 
-def write_report(path: str, text: str) -> None:
-    """Write ``text`` (UTF-8) to ``path`` without following a link: a new file in its directory, then os.replace.
-
-    A symbolic link planted at ``path`` is replaced; its target is untouched.
-    """
-    directory = os.path.dirname(os.path.abspath(path))
-    mask = os.umask(0o022)
-    os.umask(mask)
-    fd, tmp = tempfile.mkstemp(dir=directory, prefix=".kinegrade-", suffix=".tmp")
-    try:
-        os.fchmod(fd, 0o666 & ~mask)
-        with os.fdopen(fd, "w", encoding="utf-8", errors="replace", newline="") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
-
-
 def _render(flag: str, results, args=None) -> str:
     if flag == "html":
         from . import html as html_report  # imports matplotlib (Agg), only for --html
@@ -372,7 +349,7 @@ def _write_outputs(args, results) -> int:
         if not out:
             continue
         try:
-            write_report(out, _render(flag, results, args))
+            reports.write_report(out, _render(flag, results, args))
         except OSError as exc:
             print(f"kinegrade: error: cannot write --{flag} {_shown(out)}: {exc.strerror}", file=sys.stderr)
             status = 2

@@ -267,8 +267,6 @@ def _parser() -> argparse.ArgumentParser:
 
 def main(argv=None) -> int:
     """Grade the upload, write results.json, print the readable report (for the instructor's log)."""
-    from .cli import write_report
-
     args = _parser().parse_args(argv)
     if args.exercise not in specs.available():
         print(f"error: unknown exercise {args.exercise} (known: {', '.join(specs.available())})", file=sys.stderr)
@@ -277,7 +275,7 @@ def main(argv=None) -> int:
     limits = launcher.Limits(memory_bytes=memory_limit_mb(available) * 2**20)
     rep = grade_upload(args.exercise, args.submission_dir, args.metadata, limits)
     os.makedirs(os.path.dirname(os.path.abspath(args.results)), exist_ok=True)
-    write_report(args.results, reports.as_gradescope([rep], hidden_visibility=args.hidden_visibility))
+    reports.write_report(args.results, reports.as_gradescope([rep], hidden_visibility=args.hidden_visibility))
     memory = f"{available // 2**20} MiB" if available else "unknown"
     print(f"{reports.text(rep)}\n  memory: {limits.memory_bytes // 2**20} MiB of address space per process "
           f"(container: {memory})\n  results: {args.results}")

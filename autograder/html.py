@@ -17,9 +17,9 @@ autograder.cli``, this module or a spec module), and draws with the Agg
 canvas, without pyplot.  Images are small (``DPI``) and capped per submission
 (``MAX_FIGURES``).
 
-The failing cases travel as plain data (:func:`plain_cases`): JSON-safe dicts
-of numbers, which is also what the batch journal stores, so a rerun that reuses
-the journal still draws them.
+The failing cases are plain data already (:class:`results.FailingCase`, made
+when grading): JSON-safe numbers, which is also what the batch journal stores,
+so a rerun that reuses the journal still draws them.
 """
 
 from __future__ import annotations
@@ -27,83 +27,19 @@ from __future__ import annotations
 import html as _html
 import time
 
-import numpy as np
-
+from .child.wire import clean_text
 from .drawing import DPI
 from .report import WEAK_ISOLATION
-from .child.wire import clean_text
 
-__all__ = ["render", "plain_cases", "MAX_FIGURES", "DPI"]
+__all__ = ["render", "MAX_FIGURES", "DPI"]
 
 #: The most pictures per submission.
 MAX_FIGURES = 3
-#: The most numbers kept per received value / per case's inputs.
-_MAX_VALUE = 256
-_MAX_ARGS_CHARS = 20_000
 
 
 def _esc(x) -> str:
     # clean_text first: no lone surrogate (the page stays valid UTF-8), no control character
     return _html.escape(clean_text(x if isinstance(x, str) else str(x)), quote=True)
-
-
-# ----------------------------------------------------------------------------- plain case data
-
-
-def _numbers(x):
-    """``x`` as a nested list of floats, or None when it is not an array of numbers."""
-    try:
-        arr = np.asarray(x, dtype=float)
-    except (TypeError, ValueError):
-        return None
-    if arr.size > _MAX_VALUE or arr.dtype != float:
-        return None
-    return arr.tolist()
-
-
-def _plain_args(args):
-    from .child import wire
-
-    try:
-        encoded = wire.encode(list(args))
-    except TypeError:
-        return None
-    import json
-
-    try:
-        text = json.dumps(encoded)
-    except (TypeError, ValueError):
-        return None
-    return encoded if len(text) <= _MAX_ARGS_CHARS else None
-
-
-def _plain_case(item):
-    """One failing case as ``{"args", "expected", "received", "raised"}`` (plain data)."""
-    if isinstance(item, dict):  # already plain (from the journal): keep only what is known
-        return {k: item.get(k) for k in ("args", "expected", "received", "raised")}
-    from .specs.base import Raised
-
-    args, expected, value = item
-    out = {"args": _plain_args(args), "expected": None, "received": None, "raised": None}
-    if not isinstance(expected, Raised):
-        out["expected"] = _numbers(expected)
-    if value is not None:
-        if value.array is not None:
-            out["received"] = _numbers(value.array)
-        elif value.error:
-            out["raised"] = str(value.error[0])[:100]
-    return out
-
-
-def plain_cases(test) -> list:
-    """The failing cases of a :class:`TestResult` as JSON-safe plain data (for the journal too)."""
-    out = []
-    for item in getattr(test, "failing", None) or []:
-        try:
-            out.append(_plain_case(item))
-        except Exception:  # noqa: BLE001 - a picture is a courtesy, never a reason to fail
-            continue
-    return out
 
 
 # ----------------------------------------------------------------------------- pictures
@@ -129,7 +65,7 @@ def figures(report, limit: int = MAX_FIGURES) -> dict:
     out: dict = {}
     if draw is None or limit <= 0:
         return out
-    queues = [(t.name, list(plain_cases(t))) for t in report.tests if t.status != "passed"]
+    queues = [(t.name, [c.to_dict() for c in t.failing]) for t in report.tests if t.status != "passed"]
     count = 0
     while count < limit and any(q for _, q in queues):
         for name, queue in queues:
@@ -203,7 +139,7 @@ def _submission(k, report) -> str:
 
 
 def render(reports, title: str = "kinegrade report") -> str:
-    """The whole page for a list of :class:`runner.Report`."""
+    """The whole page for a list of :class:`results.Report`."""
     reports = list(reports)
     rows = "".join(
         f'<tr><td><a href="#s{k}">{_esc(r.path)}</a></td><td>{_esc(r.exercise)}</td>'

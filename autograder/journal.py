@@ -355,18 +355,8 @@ class Journal:
 
 
 def _plain_report(report: Report) -> dict:
-    from .html import plain_cases  # no matplotlib: plain numbers only
-
-    cases = {t.name: plain_cases(t) for t in report.tests if t.failing}
-    return {**report.to_dict(), "html_cases": cases}
+    return report.to_dict(failing=True)   # the failing cases too (plain numbers), for --html's pictures
 
 
 def _report_of(obj) -> Report:
-    rep = Report.from_dict(obj)
-    failing = obj.get("html_cases")
-    if isinstance(failing, dict):  # the failing cases as plain numbers, for --html's pictures
-        for t in rep.tests:
-            cases = failing.get(t.name)
-            if isinstance(cases, list):
-                t.failing = [c for c in cases[:3] if isinstance(c, dict)]
-    return rep
+    return Report.from_dict(obj)

@@ -1,4 +1,4 @@
-"""The report formats: readable text, JSON, Gradescope's results.json, a CSV gradebook.
+"""The report formats: readable text, JSON, Gradescope's results.json, a CSV gradebook; writing one.
 
 Every format is valid UTF-8 whatever the reports hold: each string goes
 through :func:`wire.clean_text` (lone surrogates become U+FFFD, control
@@ -13,11 +13,13 @@ from __future__ import annotations
 import csv
 import io
 import json
+import os
+import tempfile
 
 from .child.wire import clean_text
 
 __all__ = ["text", "summary", "as_json", "gradescope", "gradescope_split", "split_scores", "as_gradescope",
-           "as_csv", "csv_cell", "WEAK_ISOLATION", "VISIBILITIES"]
+           "as_csv", "csv_cell", "write_report", "WEAK_ISOLATION", "VISIBILITIES"]
 
 #: What every format says of a report whose child ran with weak isolation.
 WEAK_ISOLATION = ("weak isolation: the submission ran without a real confinement of its files "
@@ -256,3 +258,25 @@ def as_csv(reports) -> str:
                mistakes, " | ".join(notes)[:500]]
         w.writerow([csv_cell(x) for x in row])
     return buf.getvalue()
+
+
+def write_report(path: str, text: str) -> None:
+    """Write ``text`` (UTF-8) to ``path`` without following a link: a new file in its directory, then os.replace.
+
+    A symbolic link planted at ``path`` is replaced; its target is untouched.
+    """
+    directory = os.path.dirname(os.path.abspath(path))
+    mask = os.umask(0o022)
+    os.umask(mask)
+    fd, tmp = tempfile.mkstemp(dir=directory, prefix=".kinegrade-", suffix=".tmp")
+    try:
+        os.fchmod(fd, 0o666 & ~mask)
+        with os.fdopen(fd, "w", encoding="utf-8", errors="replace", newline="") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise

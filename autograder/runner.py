@@ -76,7 +76,7 @@ def grade(path: str, exercise: str | None = None, seed: int = 0, limits: launche
     spec = _spec(exercise)
     report.max_score, report.spec_version = spec.max_score, spec.version
     cases = spec.cases(seed)
-    results = {g.name: [CaseResult(tuple(a), g.expected_value(a)) for a in cases[g.name]]
+    results = {g.name: [CaseResult(args=tuple(a), expected=g.expected_value(a)) for a in cases[g.name]]
                for g in spec.functions}
     walls = None
     if sub.error:
@@ -104,9 +104,9 @@ def grade(path: str, exercise: str | None = None, seed: int = 0, limits: launche
             report.tests.append(score_function(g, results[g.name], len(g.public)))
         except Exception as exc:  # noqa: BLE001 - the values came from the child: never crash on them
             report.grader_trouble = True
-            report.tests.append(TestResult(g.name, 0.0, float(g.points), 0, len(results[g.name]),
-                                           f"the grader could not score this function ({type(exc).__name__})",
-                                           public=len(g.public)))
+            report.tests.append(TestResult(
+                name=g.name, score=0.0, max_score=float(g.points), passed=0, total=len(results[g.name]),
+                output=f"the grader could not score this function ({type(exc).__name__})", public=len(g.public)))
     try:
         point_at_failing_helpers(report.tests, sub.cells)
     except Exception:  # noqa: BLE001 - a hint is not worth a crash
@@ -132,7 +132,8 @@ def not_graded(spec, why: str, seed: int = 0) -> list:
         The seed the file would have been graded with (it fixes the number of hidden cases).
     """
     cases = spec.cases(seed)
-    return [TestResult(g.name, 0.0, float(g.points), 0, len(cases[g.name]), why, public=len(g.public))
+    return [TestResult(name=g.name, score=0.0, max_score=float(g.points), passed=0, total=len(cases[g.name]),
+                       output=why, public=len(g.public))
             for g in spec.functions]
 
 
@@ -158,7 +159,7 @@ def grade_in_process(spec, functions: dict, public_only: bool = True, seed: int 
         fn = functions[g.name]
         results = []
         for a in cases[g.name]:
-            c = CaseResult(tuple(a), g.expected_value(a))
+            c = CaseResult(args=tuple(a), expected=g.expected_value(a))
             try:
                 with _InProcessTripwires({g.reference, *g.off_limits, *g.forbidden_calls}) as used:
                     value = fn(*wire.decode(wire.encode(list(a))))

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .results import TestResult
+from .results import FailingCase, TestResult
 from .specs.base import Outcome, Raised, Symbol, Value, short
 
 __all__ = ["score_function", "describe_args", "match_mistake", "ignores_input"]
@@ -225,8 +225,20 @@ def score_function(g, case_results, public_count: int, max_shown: int = 3) -> Te
     output, mistake = _feedback(g, case_results, "", no_credit, max_shown)
     public, hidden = case_results[:public_count], case_results[public_count:]
     failing = [c for c in case_results if not c.outcome.ok]
-    return TestResult(g.name, score, float(g.points), passed, total, output, mistake.name if mistake else None,
-                      used_own, public_count, [(c.args, c.expected, c.value) for c in failing[:max_shown]],
+    return TestResult(name=g.name, score=score, max_score=float(g.points), passed=passed, total=total,
+                      output=output, mistake=mistake.name if mistake else None, off_limits=used_own,
+                      public=public_count, failing=_failing_cases(failing[:max_shown]),
                       public_passed=sum(c.outcome.ok for c in public),
                       public_output=_feedback(g, public, "public ", no_credit, max_shown)[0],
                       hidden_output=_feedback(g, hidden, "hidden ", no_credit, max_shown)[0])
+
+
+def _failing_cases(cases) -> list:
+    """The failing cases as plain data (:class:`FailingCase`) for ``--html``; one that cannot be is left out."""
+    out = []
+    for c in cases:
+        try:
+            out.append(FailingCase.of(c.args, c.expected, c.value))
+        except Exception:  # noqa: BLE001 - a picture is a courtesy, never a reason to fail
+            continue
+    return out

@@ -189,7 +189,7 @@ def test_render_escapes_every_field():
     from autograder.runner import TestResult
 
     evil = '<img src=x onerror=alert(1)>"\'&'
-    t = TestResult(evil, 0.0, 1.0, 0, 1, f"received {SCRIPT}\n{evil}")
+    t = TestResult(name=evil, score=0.0, max_score=1.0, passed=0, total=1, output=f"received {SCRIPT}\n{evil}")
     page = html.render([_report("ex01", [t], path=f"{SCRIPT}.py", notes=[evil], stdout=SCRIPT,
                                 isolation=evil, error=evil)])
     assert "<script" not in page.lower() and "<img src=x" not in page and "onerror=alert(1)>" not in page
@@ -198,11 +198,13 @@ def test_render_escapes_every_field():
 
 def test_render_draws_from_plain_numbers_and_survives_garbage():
     from autograder import html
-    from autograder.runner import TestResult
+    from autograder.results import FailingCase, TestResult
     from autograder.specs.base import Raised, Value
 
     def failing(name, exercise, cases):
-        t = TestResult(name, 0.0, 1.0, 0, len(cases), "wrong", failing=cases)
+        """The pictures of ``cases``: ``(args, expected, Value)`` as graded, or plain dicts as kept."""
+        kept = [FailingCase.from_dict(c) if isinstance(c, dict) else FailingCase.of(*c) for c in cases]
+        t = TestResult(name=name, score=0.0, max_score=1.0, passed=0, total=len(cases), output="wrong", failing=kept)
         return html.figures(_report(exercise, [t]))
 
     c, s = np.cos(1.0), np.sin(1.0)
@@ -219,9 +221,9 @@ def test_render_draws_from_plain_numbers_and_survives_garbage():
                                      ((1.0, 2.0, 3.0, 4.0), exp, Value(array=np.zeros((3,))))])
     assert len(ik["ik_2link"]) == 3
     # the same cases as plain data (what the journal stores) draw the same
-    t = TestResult("ik_2link", 0.0, 1.0, 0, 1, "", failing=[((10.0, 7.0, 10.0, 7.0), exp,
-                                                            Value(array=np.array([exp[0]])))])
-    plain = json.loads(json.dumps(html.plain_cases(t)))
+    case = FailingCase.of((10.0, 7.0, 10.0, 7.0), exp, Value(array=np.array([exp[0]])))
+    plain = json.loads(json.dumps([case.to_dict()]))
+    assert FailingCase.from_dict(plain[0]) == case
     assert len(failing("ik_2link", "ex05", plain)["ik_2link"]) == 1
     # another exercise: the table only
     assert failing("whatever", "ex07", [((1.0,), rz, Value(array=rz.T))]) == {}
@@ -229,11 +231,12 @@ def test_render_draws_from_plain_numbers_and_survives_garbage():
 
 def test_render_caps_pictures_per_submission():
     from autograder import html
-    from autograder.runner import TestResult
+    from autograder.results import FailingCase, TestResult
     from autograder.specs.base import Value
 
-    bad = [((0.0, 0.0, 0.0), np.eye(4), Value(array=np.eye(4) * 2))] * 3
-    tests = [TestResult(f"f{k}", 0.0, 1.0, 0, 3, "", failing=bad) for k in range(5)]
+    bad = [FailingCase.of((0.0, 0.0, 0.0), np.eye(4), Value(array=np.eye(4) * 2))] * 3
+    tests = [TestResult(name=f"f{k}", score=0.0, max_score=1.0, passed=0, total=3, output="", failing=bad)
+             for k in range(5)]
     figs = html.figures(_report("ex03", tests))
     assert sum(len(v) for v in figs.values()) == html.MAX_FIGURES == 3
     assert list(figs) == ["f0", "f1", "f2"]           # one per failing test first

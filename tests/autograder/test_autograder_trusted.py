@@ -26,6 +26,7 @@ import pytest
 from _ag_helpers import REPO, solution_path, solution_source
 from autograder import cli, journal as journals, report as reports, specs, submission
 from autograder.results import Report
+from autograder.results import FailingCase
 from autograder.results import TestResult as Case  # (not a pytest class)
 
 SECRET_TEXT = "TOPSECRET-4f1c9a"
@@ -68,7 +69,8 @@ class FakeGrader:
         sub = sub or submission.read(path)
         chosen, notes = submission.choose_exercise(sub, exercise)
         spec = specs.load(chosen)
-        tests = [Case(g.name, g.points / 2, float(g.points), 1, 2, f"half of {g.name}") for g in spec.functions]
+        tests = [Case(name=g.name, score=g.points / 2, max_score=float(g.points), passed=1, total=2,
+                      output=f"half of {g.name}") for g in spec.functions]
         notes = [*sub.notes, *notes, *([self.note] if self.note else [])]
         return Report(path=path, exercise=chosen, score=sum(t.score for t in tests), max_score=spec.max_score,
                       tests=tests, notes=notes, isolation="fake", seed=seed, spec_version=spec.version,
@@ -300,8 +302,10 @@ def test_the_sandbox_shell_runs_percent_time_and_ignores_the_rest():
 
 
 def _report(**kw) -> Report:
-    tests = [Case("rot_z", 0.0, 1.0, 1, 3, "wrong\nline two", mistake="transposed")]
-    tests[0].failing = [{"args": [[1.5]], "expected": [[1.0]], "received": [[2.0]], "raised": None}]
+    tests = [Case(name="rot_z", score=0.0, max_score=1.0, passed=1, total=3, output="wrong\nline two",
+                  mistake="transposed")]
+    tests[0].failing = [FailingCase(args=[[1.5]], expected=[[1.0]], received=[[2.0]]),
+                        FailingCase(args=[[0.5]], expected=[[1.0]], raised="ValueError")]
     return Report(path="ex01_a.py", exercise="ex01", score=0.0, max_score=1.0, tests=tests, notes=["a note"],
                   isolation="fake", seed=3, spec_version="3", sha256="ab" * 32, **kw)
 
