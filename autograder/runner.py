@@ -9,9 +9,8 @@ values (``child/wire.py``).  The reference values, the comparisons
 (``scoring.py``), the rules read from the source (``source_rules.py``), the
 scores and every file written come from the grader alone.
 
-``grade_in_process`` is the same scoring on live functions in the caller's
-own process: the notebook's ``check()`` (a help for honest students, not a
-sandbox).
+The same scoring on live functions in the caller's own process (the
+notebook's ``check()``, no sandbox) is ``selfcheck.grade_in_process``.
 """
 
 from __future__ import annotations
@@ -21,12 +20,13 @@ import time
 
 from . import launcher, submission, supervisor
 from .child import wire
-from .child.codeswap import forwarding_code, python_function
 from .results import CaseResult, Report, TestResult
 from .scoring import score_function
+# re-exported for the callers in tests/exercises that still take it from here; its home is selfcheck
+from .selfcheck import grade_in_process  # noqa: F401
 from .source_rules import point_at_failing_helpers
 
-__all__ = ["grade", "grade_in_process", "not_graded", "Report", "TestResult", "CaseResult"]
+__all__ = ["grade", "not_graded", "Report", "TestResult", "CaseResult"]
 
 
 def _spec(exercise):
@@ -135,84 +135,3 @@ def not_graded(spec, why: str, seed: int = 0) -> list:
     return [TestResult(name=g.name, score=0.0, max_score=float(g.points), passed=0, total=len(cases[g.name]),
                        output=why, public=len(g.public))
             for g in spec.functions]
-
-
-def grade_in_process(spec, functions: dict, public_only: bool = True, seed: int = 0) -> dict:
-    """Grade live function objects in this process (the notebook's ``check()``; no sandbox).
-
-    Parameters
-    ----------
-    spec : specs.base.Spec
-    functions : dict
-        ``{graded name: callable}``; other graded functions are skipped.
-
-    Returns
-    -------
-    dict
-        ``{name: TestResult, or None when it raised NotImplementedError}``.
-    """
-    cases = spec.cases(seed, public_only=public_only)
-    out = {}
-    for g in spec.functions:
-        if g.name not in functions:
-            continue
-        fn = functions[g.name]
-        results = []
-        for a in cases[g.name]:
-            c = CaseResult(args=tuple(a), expected=g.expected_value(a))
-            try:
-                with _InProcessTripwires({g.reference, *g.off_limits, *g.forbidden_calls}) as used:
-                    value = fn(*wire.decode(wire.encode(list(a))))
-                    if g.points_at is not None:  # symbolic answers are judged at numeric points
-                        value = wire.evaluate_symbolic(value, g.points_at(a))
-                c.used = sorted(used)
-                c.value = wire.read_value(wire.parse_line(wire.to_line(wire.encode_value(value))))
-            except NotImplementedError:
-                out[g.name] = None
-                break
-            except Exception as exc:  # noqa: BLE001 - the student's error is feedback
-                c.value = wire.read_value(wire.error_value(exc))
-            results.append(c)
-        else:
-            out[g.name] = score_function(g, results, len(g.public))
-    return out
-
-
-class _InProcessTripwires:
-    """While active, calls of the given kinelib functions are recorded (the real code still runs).
-
-    The notebook self-check is the student's own kernel, so this is a
-    courtesy warning, not a defence: the grader's sandbox is the defence.
-    """
-
-    def __init__(self, dotted_names):
-        self.names = dotted_names
-        self.used: set = set()
-        self.saved = []
-
-    def __enter__(self):
-        for dotted in self.names:
-            fn = python_function(dotted)
-            if fn is None:
-                continue
-            original = type(fn)(fn.__code__, fn.__globals__, fn.__name__, fn.__defaults__, fn.__closure__)
-            original.__kwdefaults__ = fn.__kwdefaults__
-            used = self.used
-
-            def spy(*args, _original=original, _name=dotted, **kwargs):
-                used.add(_name)
-                return _original(*args, **kwargs)
-            self.saved.append((fn, fn.__code__))
-            try:
-                global_name = f"__kinegrade_spy_{fn.__name__}__"
-                fn.__globals__[global_name] = spy
-                fn.__code__ = forwarding_code(f"{global_name}(*args, **kwargs)", len(fn.__code__.co_freevars),
-                                              "<kinegrade spy>")
-            except ValueError:
-                self.saved.pop()
-        return self.used
-
-    def __exit__(self, *exc):
-        for fn, code in self.saved:
-            fn.__code__ = code
-        return False

@@ -4,6 +4,12 @@ It runs in the student's own kernel, on the public cases only, and prints the
 same feedback as the grader (known mistakes included).  It is a help, not a
 grade: the real grading runs the whole notebook in the sandbox on hidden
 cases too.
+
+What it imports is all the student edition ships of the grader: this module,
+``specs``, ``scoring``, ``results`` and, from ``child/``, ``wire`` (values
+cross it as they do from the sandbox) and ``codeswap`` (the sandbox's own
+spies, put on for each call and taken off after).  Nothing here launches a
+sandbox.
 """
 
 from __future__ import annotations
@@ -11,9 +17,58 @@ from __future__ import annotations
 import inspect
 
 from . import specs
-from .runner import grade_in_process
+from .child import codeswap, wire
+from .results import CaseResult
+from .scoring import score_function
 
-__all__ = ["check"]
+__all__ = ["check", "grade_in_process"]
+
+
+def grade_in_process(spec, functions: dict, public_only: bool = True, seed: int = 0) -> dict:
+    """Grade live function objects in this process (the notebook's ``check()``; no sandbox).
+
+    Each value crosses the wire's format as it would from the sandbox, and
+    while a function runs every off-limits and ruled-out call is recorded by
+    the sandbox's spies (:class:`child.codeswap.Spies`; the real code still
+    runs, and the kernel is left as it was found).
+
+    Parameters
+    ----------
+    spec : specs.base.Spec
+    functions : dict
+        ``{graded name: callable}``; other graded functions are skipped.
+
+    Returns
+    -------
+    dict
+        ``{name: TestResult, or None when it raised NotImplementedError}``.
+    """
+    cases = spec.cases(seed, public_only=public_only)
+    out = {}
+    for g in spec.functions:
+        if g.name not in functions:
+            continue
+        fn = functions[g.name]
+        watched = (g.reference, *g.off_limits, *g.forbidden_calls)
+        results = []
+        for a in cases[g.name]:
+            c = CaseResult(args=tuple(a), expected=g.expected_value(a))
+            try:
+                with codeswap.Spies(watched) as used:
+                    value = fn(*wire.decode(wire.encode(list(a))))
+                    if g.points_at is not None:  # symbolic answers are judged at numeric points
+                        value = wire.evaluate_symbolic(value, g.points_at(a))
+                c.used = sorted(used)
+                c.value = wire.read_value(wire.parse_line(wire.to_line(wire.encode_value(value))))
+            except NotImplementedError:
+                out[g.name] = None
+                break
+            except Exception as exc:  # noqa: BLE001 - the student's error is feedback
+                c.value = wire.read_value(wire.error_value(exc))
+            results.append(c)
+        else:
+            out[g.name] = score_function(g, results, len(g.public))
+    return out
 
 
 def _caller_globals(depth: int) -> dict:

@@ -1,4 +1,4 @@
-"""Swapping a function's code for a forwarder: kinelib's tripwires, and the self-check's spies.
+"""Swapping a function's code for a forwarder: kinelib's tripwires, and the spies on ruled-out calls.
 
 Runs in the sandbox (``autograder/child/``: the standard library only), and in
 the student's kernel for the self-check's spies.  Replacing ``fn.__code__``
@@ -12,7 +12,8 @@ from __future__ import annotations
 import sys
 import types
 
-__all__ = ["ReferenceOffLimits", "USED", "forwarding_code", "install_tripwires", "install_spies", "python_function"]
+__all__ = ["ReferenceOffLimits", "USED", "Spies", "forwarding_code", "install_tripwires", "install_spies",
+           "python_function"]
 
 #: The tripwired names called since the harness last cleared it.
 USED: set = set()
@@ -114,24 +115,77 @@ def _spy(name, original, args, kwargs):
     return original(*args, **kwargs)
 
 
+def _spy_on(fn, dotted: str, k: int) -> str:
+    """Swap ``fn``'s code for a forwarder that records ``dotted`` in :data:`USED` and calls the original.
+
+    Returns the name of the module global that holds the original (``k`` keeps
+    it apart from the other spies'), so that two names of one function chain.
+    """
+    original = types.FunctionType(fn.__code__, fn.__globals__, fn.__name__, fn.__defaults__, fn.__closure__)
+    original.__kwdefaults__ = fn.__kwdefaults__
+    holder = f"__kinegrade_spy_{k}_{fn.__name__}__"
+    fn.__globals__["__kinegrade_spy__"] = _spy
+    fn.__globals__[holder] = original
+    fn.__code__ = forwarding_code(f"__kinegrade_spy__({dotted!r}, {holder}, args, kwargs)",
+                                  len(fn.__code__.co_freevars), "<kinegrade spy>")
+    return holder
+
+
 def install_spies(dotted_names) -> list:
     """Record every call of these library functions in :data:`USED`; they still work.
 
     For the calls a task rules out (``Graded.forbidden_calls``): judged by what
     runs while the graded function runs, never by a name in the source.  Only
-    modules already imported are touched.
+    modules already imported are touched.  In the harness, for good.
     """
     done = []
     for dotted in dotted_names:
         fn = python_function(dotted, import_missing=False)
         if fn is None:
             continue
-        original = types.FunctionType(fn.__code__, fn.__globals__, fn.__name__, fn.__defaults__, fn.__closure__)
-        original.__kwdefaults__ = fn.__kwdefaults__
-        holder = f"__kinegrade_spy_{len(done)}_{fn.__name__}__"
-        fn.__globals__["__kinegrade_spy__"] = _spy
-        fn.__globals__[holder] = original
-        fn.__code__ = forwarding_code(f"__kinegrade_spy__({dotted!r}, {holder}, args, kwargs)",
-                                      len(fn.__code__.co_freevars), "<kinegrade spy>")
+        _spy_on(fn, dotted, len(done))
         done.append(dotted)
     return done
+
+
+class Spies:
+    """The self-check's spies, in the student's own kernel: ``with Spies(names) as used: ...``.
+
+    The same spies as :func:`install_spies` (modules imported as needed), on
+    for the block only: :data:`USED` is cleared when it starts and is what the
+    ``with`` gives, and on leaving every function gets its own code back and
+    its module loses the spies' globals, so the kernel is left as it was
+    found.  A courtesy warning for an honest student, not a defence: the
+    sandbox is the defence.
+    """
+
+    def __init__(self, dotted_names):
+        self.names = list(dict.fromkeys(dotted_names))
+        self.swapped: list = []
+
+    def __enter__(self) -> set:
+        try:
+            for dotted in self.names:
+                fn = python_function(dotted)
+                if fn is None:
+                    continue
+                had_spy, code = "__kinegrade_spy__" in fn.__globals__, fn.__code__
+                try:
+                    holder = _spy_on(fn, dotted, len(self.swapped))
+                except ValueError:     # its code cannot be replaced: not spied on
+                    continue
+                self.swapped.append((fn, code, holder, had_spy))
+        except BaseException:
+            self.__exit__()
+            raise
+        USED.clear()
+        return USED
+
+    def __exit__(self, *exc) -> bool:
+        for fn, code, holder, had_spy in reversed(self.swapped):
+            fn.__code__ = code
+            fn.__globals__.pop(holder, None)
+            if not had_spy:
+                fn.__globals__.pop("__kinegrade_spy__", None)
+        self.swapped.clear()
+        return False

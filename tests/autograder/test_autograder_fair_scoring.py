@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pytest
 
-from autograder import runner, specs
+from autograder import selfcheck, specs
 from autograder.results import CaseResult
 from autograder.scoring import ignores_input, score_function
 from autograder.specs.base import Raised, Spec, _distinct
@@ -54,7 +54,7 @@ def test_an_answer_that_ignores_its_input_earns_nothing(exercise, name):
     answers = _answers(spec, g)
     assert len(answers) > 1, f"{exercise}.{name}: every case expects the same answer, so a constant passes"
     for answer in answers[:3]:
-        result = runner.grade_in_process(spec, {name: _constant(answer)}, public_only=False, seed=SEED)[name]
+        result = selfcheck.grade_in_process(spec, {name: _constant(answer)}, public_only=False, seed=SEED)[name]
         assert result.score == 0, f"{exercise}.{name} returning {short(answer)} always scored {result.score}"
         assert result.passed == 0 or "whatever its input" in result.output
 

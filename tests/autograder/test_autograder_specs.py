@@ -84,10 +84,42 @@ def test_pose_comparison_reports_angle_and_translation():
 
 def test_the_public_tree_already_shows_every_order_and_direction_mistake_of_frame_to_frame():
     """The self-check (public cases only) must not say "all pass" to a product in the wrong order."""
-    from autograder import runner
+    from autograder import selfcheck
 
     spec = specs.load("ex03")
     for m in spec.function("frame_to_frame").mistakes:
-        result = runner.grade_in_process(spec, {"frame_to_frame": m.wrong}, public_only=True)["frame_to_frame"]
+        result = selfcheck.grade_in_process(spec, {"frame_to_frame": m.wrong}, public_only=True)["frame_to_frame"]
         assert result.passed < result.total, m.name
         assert result.mistake == m.name, (m.name, result.output)
+
+
+def test_the_self_check_spies_like_the_sandbox_and_leaves_the_kernel_as_it_found_it():
+    """check() uses child/codeswap's spies (the sandbox's own): an off-limits or ruled-out call is
+    recorded while the function runs, the real code still answers, and afterwards every spied
+    function has its own code back and its module none of the spies' globals."""
+    import kinelib
+    import kinelib.transforms
+    from autograder import selfcheck
+    from autograder.child import codeswap
+
+    spec = specs.load("ex01")
+    fn = codeswap.python_function("numpy.linalg.inv")
+    watched = [kinelib.rot_z, fn]
+    before = [(f.__code__, sorted(k for k in f.__globals__ if k.startswith("__kinegrade"))) for f in watched]
+
+    def rot_z(theta):
+        return kinelib.rot_z(theta)
+
+    def invert_transform(T):
+        return np.linalg.inv(T)
+
+    out = selfcheck.grade_in_process(spec, {"rot_z": rot_z, "invert_transform": invert_transform})
+    assert out["rot_z"].score == 0 and out["rot_z"].off_limits == ["kinelib.rot_z"]
+    assert "kinelib's version of this very function" in out["rot_z"].output
+    assert out["invert_transform"].score == 0 and "np.linalg.inv" in out["invert_transform"].output
+    assert out["rot_z"].passed == out["rot_z"].total        # the real code still ran
+    assert [(f.__code__, sorted(k for k in f.__globals__ if k.startswith("__kinegrade"))) for f in watched] == before
+    with codeswap.Spies(["kinelib.rot_z", "kinelib.transforms.rot_z"]) as used:   # two names, one function
+        kinelib.rot_z(0.5)
+    assert sorted(used) == ["kinelib.rot_z", "kinelib.transforms.rot_z"]
+    assert [(f.__code__, sorted(k for k in f.__globals__ if k.startswith("__kinegrade"))) for f in watched] == before

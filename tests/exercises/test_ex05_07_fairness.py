@@ -22,7 +22,7 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
 from autograder import launcher as sandbox, specs  # noqa: E402
-from autograder.runner import grade_in_process  # noqa: E402
+from autograder.selfcheck import grade_in_process  # noqa: E402
 from autograder.specs import ex05, ex07  # noqa: E402
 from autograder.specs.base import Value  # noqa: E402
 

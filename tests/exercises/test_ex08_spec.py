@@ -20,7 +20,7 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
 from autograder import specs  # noqa: E402
-from autograder.runner import grade_in_process  # noqa: E402
+from autograder.selfcheck import grade_in_process  # noqa: E402
 from autograder.specs import ex08  # noqa: E402
 from autograder.child.wire import Value  # noqa: E402
 
