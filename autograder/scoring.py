@@ -111,10 +111,15 @@ def ignores_input(case_results) -> bool:
 
 
 def _no_credit_lines(g, used_own) -> list:
+    """The off-limits kinelib functions it called (``used_own``, as recorded while it ran), by name.
+
+    "kinelib's version of this very function" is said only of ``g.compare_with``,
+    when that is the one called; any other is named as off limits in this exercise.
+    """
     if not used_own:
         return []
-    if used_own == [g.reference]:
-        return [f"no credit: your {g.name} calls {g.reference}, kinelib's version of this very "
+    if g.compare_with and used_own == [g.compare_with]:
+        return [f"no credit: your {g.name} calls {g.compare_with}, kinelib's version of this very "
                 f"function, which is off limits here; write it yourself"]
     return [f"no credit: your {g.name} calls {', '.join(used_own)} from kinelib, which is off "
             f"limits in this exercise; write that part yourself"]
@@ -211,7 +216,7 @@ def score_function(g, case_results, public_count: int, max_shown: int = 3) -> Te
     """
     for c in case_results:
         c.outcome = _judge(g, c)
-    own = {g.reference, *g.off_limits}
+    own = set(g.off_limits)
     used_own = sorted({u for c in case_results for u in c.used if u in own})
     ruled_out = sorted({u for c in case_results for u in c.used if u in g.forbidden_calls})
     passed = sum(c.outcome.ok for c in case_results)

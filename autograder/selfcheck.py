@@ -49,7 +49,7 @@ def grade_in_process(spec, functions: dict, public_only: bool = True, seed: int 
         if g.name not in functions:
             continue
         fn = functions[g.name]
-        watched = (g.reference, *g.off_limits, *g.forbidden_calls)
+        watched = (*g.off_limits, *g.forbidden_calls)
         results = []
         for a in cases[g.name]:
             c = CaseResult(args=tuple(a), expected=g.expected_value(a))

@@ -111,7 +111,7 @@ def _unit_name(cells, unit: str, line: int | None = None) -> str:
 
 
 def _request(spec, sub, functions, cases, scratch_inside, uid, limits, mode="bwrap") -> bytes:
-    off = sorted({n for g in spec.functions for n in (g.reference, *g.off_limits)})
+    off = sorted({n for g in spec.functions for n in g.off_limits})
     spied = sorted({n for g in spec.functions for n in g.forbidden_calls})
     fns = []
     for name in functions:

@@ -128,3 +128,31 @@ def test_a_symbolic_input_is_shown_by_its_name():
     from autograder.child.wire import Symbol
 
     assert describe_args("dh_sym", (Symbol("theta"), 2.0, 0.5)) == "dh_sym(theta, 2, 0.5)"
+
+
+def test_an_off_limits_call_is_named_and_only_compare_with_is_this_very_function():
+    """No credit for a call of any off-limits kinelib function; "kinelib's version of this very
+    function" is said only when the function called is ``compare_with``, else the one called is named."""
+    from autograder.specs.base import Graded, compare_allclose
+
+    own = Graded(name="f", points=1, compare_with="kinelib.rot_z", off_limits=("kinelib.rot_x",),
+                 generate=lambda rng: [], public=[], compare=compare_allclose)
+    other = Graded(name="g", points=1, expected=lambda x: 1.0, off_limits=("kinelib.ik.jacobian",),
+                   generate=lambda rng: [], public=[], compare=compare_allclose)
+    assert own.off_limits == ("kinelib.rot_z", "kinelib.rot_x")
+
+    def graded(g, used):
+        c = _case(1.0, 1.0)
+        c.used = used
+        return score_function(g, [c], 0)
+
+    r = graded(own, ["kinelib.rot_z"])
+    assert r.score == 0 and "calls kinelib.rot_z, kinelib's version of this very function" in r.output
+    r = graded(own, ["kinelib.rot_x"])
+    assert r.score == 0 and "calls kinelib.rot_x from kinelib, which is off limits in this exercise" in r.output
+    assert "this very function" not in r.output
+    r = graded(other, ["kinelib.ik.jacobian"])
+    assert r.score == 0 and r.off_limits == ["kinelib.ik.jacobian"]
+    assert "calls kinelib.ik.jacobian from kinelib, which is off limits in this exercise" in r.output
+    assert "this very function" not in r.output
+    assert graded(other, ["numpy.cos"]).score == 1          # a call that is not off limits costs nothing
