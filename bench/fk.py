@@ -29,7 +29,6 @@ one single call within 2x of RTB's C++ single call (``fkine`` of one q).
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import platform
 import sys
@@ -42,16 +41,10 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 from kinelib import robots  # noqa: E402
 
-# Calliope5KP's arm, copied from reference/robots.md (θ°, d, α°, r, qOffset°, min°, max°).
-ARM = [
-    ("ARM:base", -45.613, 134.345, 0, 139.95, 50.613, -150, 75),
-    ("ARM:shoulder", 0, 0, 90, 102.327, 0, -57, 150),
-    ("ARM:elbow", 0, 0, 0, 146.45, 0, -150, 150),
-    ("ARM:wrist", 0, 0, 0, 122.19, 0, -124, 135),
-    ("ARM:wristrot", -90, 1.376, -90, 22.5, 0, -150, 150),
-]
-GRIPPER_D = 175.0  # GripperFrame: θ 0, d 175, α 0, r 0 below ARM:wristrot
-JOINTS = [row[0] for row in ARM]
+# Calliope5KP's arm and gripper frame: kinelib's rows of reference/robots.md (mm, radians)
+JOINTS = ["ARM:base", "ARM:shoulder", "ARM:elbow", "ARM:wrist", "ARM:wristrot"]
+ARM = [robots.CALLIOPE_TABLE[name] for name in JOINTS]
+GRIPPER = robots.CALLIOPE_TABLE["GripperFrame"]  # θ 0, d 175, α 0, r 0 below ARM:wristrot
 
 
 def rtb_model():
@@ -65,14 +58,14 @@ def rtb_model():
     except Exception as exc:  # ImportError, or a broken install
         return None, f"{type(exc).__name__}: {exc}"
     ets = None
-    for _, theta, d, alpha, r, q_off, _, _ in ARM:
-        parts = [ET.Rz(math.radians(theta)) if theta else None, ET.tz(d) if d else None,
-                 ET.tx(r) if r else None, ET.Rx(math.radians(alpha)) if alpha else None,
-                 ET.Rz(math.radians(q_off)) if q_off else None, ET.Rz()]
+    for j in ARM:
+        parts = [ET.Rz(j.theta) if j.theta else None, ET.tz(j.d) if j.d else None,
+                 ET.tx(j.r) if j.r else None, ET.Rx(j.alpha) if j.alpha else None,
+                 ET.Rz(j.q_offset) if j.q_offset else None, ET.Rz()]
         for p in parts:
             if p is not None:
                 ets = p if ets is None else ets * p
-    ets = ets * ET.tz(GRIPPER_D)
+    ets = ets * ET.tz(GRIPPER.d)
     assert ets.n == len(ARM)
     return ets, None
 
@@ -87,8 +80,8 @@ def main(argv=None):
 
     tree = robots.calliope()
     rng = np.random.default_rng(args.seed)
-    lo = np.radians([row[6] for row in ARM])
-    hi = np.radians([row[7] for row in ARM])
+    lo = np.array([j.limits[0] for j in ARM])
+    hi = np.array([j.limits[1] for j in ARM])
     Q = rng.uniform(lo, hi, size=(args.n, len(ARM)))  # (N, 5), in limits
     for name, l, h in zip(JOINTS, lo, hi):
         assert np.allclose(tree[name].limits, (l, h)), name

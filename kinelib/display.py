@@ -6,6 +6,10 @@ indented below its parent with its kind, joint value, limits and DH numbers,
 and, for one chosen frame, its pose in the base frame.
 :func:`draw_tree` draws any tree in 3D (frames as x/y/z triads in red, green,
 blue; links as grey segments); :func:`draw_planar` draws a planar arm in 2D.
+The other drawings are the lectures' own pictures, in sections in the order
+of the lectures (1 to 8) that draw them: shapes in the plane, the DH
+explorer, trees as graphs, Cozmo, configuration and work space, rotations
+(triads, paths on the sphere), a solver's iterates.
 
 matplotlib is imported only by the drawing functions.
 
@@ -27,7 +31,10 @@ import math
 
 import numpy as np
 
-__all__ = ["format_tree", "show_tree", "format_pose", "draw_tree", "draw_planar"]
+__all__ = []
+
+
+# --------------------------------------------------------------------------- helpers shared by the sections
 
 
 def _num(x):
@@ -37,6 +44,133 @@ def _num(x):
 
 def _angle(x):
     return _num(math.degrees(x)) + "°"
+
+
+def _one_configuration(n, what):
+    if n is not None:
+        raise ValueError(f"{what} shows one configuration: give numbers as joint values, not arrays")
+
+
+def _axes3d(ax):
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        fig = plt.figure(figsize=(6, 5))
+        ax = fig.add_subplot(projection="3d")
+    return ax
+
+
+# --------------------------------------------------------------------------- lecture 1: shapes in the plane
+__all__ += ["homogeneous_columns", "draw_shape", "plane_axes"]
+
+
+def homogeneous_columns(xy):
+    """Points of the plane as the columns of a 4 x N matrix of homogeneous points (z = 0, w = 1).
+
+    Lecture 1 (slide "Homogeneous Coordinates"): stored this way, a whole shape moves with one
+    product ``T @ P``.
+
+    Parameters
+    ----------
+    xy : (N, 2) array_like of (x, y)
+
+    Returns
+    -------
+    (4, N) float array
+
+    Examples
+    --------
+    >>> homogeneous_columns([(1, 2), (3, 4)])
+    array([[1., 3.],
+           [2., 4.],
+           [0., 0.],
+           [1., 1.]])
+    """
+    xy = np.asarray(xy, dtype=float)
+    if xy.ndim != 2 or xy.shape[1] != 2:
+        raise ValueError(f"homogeneous_columns needs an (N, 2) array of (x, y), got shape {xy.shape}")
+    n = len(xy)
+    return np.vstack([xy.T, np.zeros(n), np.ones(n)])
+
+
+def draw_shape(ax, P, **style):
+    """Draw a 4 x N matrix of homogeneous points as a filled outline in the x-y plane.
+
+    Each column is divided by its w before it is drawn (``kinelib.to_cartesian``), so a matrix
+    with a scale entry (lecture 1, "Most General Form") is drawn where its points really are.
+    ``style`` goes to ``ax.plot`` (``color`` also tints the fill).
+
+    Returns
+    -------
+    The (N, 3) Cartesian points drawn.
+    """
+    from .transforms import to_cartesian
+
+    P = np.asarray(P, dtype=float)
+    if P.ndim != 2 or P.shape[0] != 4:
+        raise ValueError(f"draw_shape needs a 4 x N matrix of homogeneous points, got shape {P.shape}")
+    xyz = to_cartesian(P.T)
+    ax.plot(xyz[:, 0], xyz[:, 1], **style)
+    ax.fill(xyz[:, 0], xyz[:, 1], alpha=0.15, color=style.get("color"))
+    return xyz
+
+
+def plane_axes(ax, title="", lim=(-4, 6)):
+    """Square x-y axes from ``lim[0]`` to ``lim[1]``, with a grid and the two coordinate axes drawn."""
+    ax.set_title(title, fontsize=10)
+    ax.set_xlim(*lim)
+    ax.set_ylim(*lim)
+    ax.set_aspect("equal")
+    ax.grid(True, alpha=0.3)
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    ax.axhline(0, color="k", lw=0.6)
+    ax.axvline(0, color="k", lw=0.6)
+    return ax
+
+
+# --------------------------------------------------------------------------- lecture 2: planar arms
+__all__ += ["draw_planar"]
+
+
+def draw_planar(arm, q=None, ax=None, tip=None, color="C0", label=None, target=None, limits="raise",
+                alpha=1.0):
+    """Draw a planar arm (every frame in the base x-y plane) in 2D.
+
+    Parameters
+    ----------
+    arm : KinematicTree, e.g. :func:`kinelib.robots.planar_arm`
+    q : dict of joint values
+    tip : str, optional
+        The frame the chain ends at (the last frame by default).
+    target : (x, y), optional
+        Marked with a cross.
+    Returns
+    -------
+    The Axes.
+    """
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        _, ax = plt.subplots(figsize=(5, 5))
+    _one_configuration(arm.resolve(q, limits)[1], "draw_planar")
+    tip = tip or arm.frames[-1]
+    chain = arm.path_to_root(tip)[::-1]
+    pts = np.array([arm.position(name, q, limits=limits)[:2] for name in chain])
+    ax.plot(pts[:, 0], pts[:, 1], "-", color=color, lw=3, alpha=alpha, label=label, solid_capstyle="round")
+    ax.plot(pts[:-1, 0], pts[:-1, 1], "o", color="white", mec=color, mew=2, ms=8, alpha=alpha)
+    ax.plot(pts[-1, 0], pts[-1, 1], "o", color=color, ms=5, alpha=alpha)
+    if target is not None:
+        ax.plot(*target[:2], "x", color="C3", ms=10, mew=2)
+    ax.set_aspect("equal")
+    ax.grid(True, alpha=0.3)
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    return ax
+
+
+# --------------------------------------------------------------------------- lecture 3: trees, as a table and in 3D
+__all__ += ["format_tree", "show_tree", "format_pose", "draw_tree", "path_points", "draw_path"]
 
 
 def _value(joint, values):
@@ -100,11 +234,6 @@ def format_tree(tree, q=None, frame=None, limits="raise"):
     return "\n".join(lines)
 
 
-def _one_configuration(n, what):
-    if n is not None:
-        raise ValueError(f"{what} shows one configuration: give numbers as joint values, not arrays")
-
-
 def show_tree(tree, q=None, frame=None, limits="raise"):
     """Print :func:`format_tree` (cozmo-tools' ``show_kine``, Tekkotsu's DisplayKinTree)."""
     print(format_tree(tree, q, frame, limits))
@@ -117,15 +246,6 @@ def format_pose(T, title="pose"):
         body = str(np.where(np.abs(T) < 5e-13, 0.0, T))
     origin = ", ".join(_num(v) for v in np.where(np.abs(T[:3, 3]) < 5e-9, 0.0, T[:3, 3]))
     return f"{title}:\n{body}\norigin ({origin}) mm"
-
-
-def _axes3d(ax):
-    import matplotlib.pyplot as plt
-
-    if ax is None:
-        fig = plt.figure(figsize=(6, 5))
-        ax = fig.add_subplot(projection="3d")
-    return ax
 
 
 def _clip_segment(a, b, lo, hi):
@@ -245,46 +365,6 @@ def draw_tree(tree, q=None, ax=None, frames=None, axis_length=None, labels=True,
     return ax
 
 
-def draw_planar(arm, q=None, ax=None, tip=None, color="C0", label=None, target=None, limits="raise",
-                alpha=1.0):
-    """Draw a planar arm (every frame in the base x-y plane) in 2D.
-
-    Parameters
-    ----------
-    arm : KinematicTree, e.g. :func:`kinelib.robots.planar_arm`
-    q : dict of joint values
-    tip : str, optional
-        The frame the chain ends at (the last frame by default).
-    target : (x, y), optional
-        Marked with a cross.
-    Returns
-    -------
-    The Axes.
-    """
-    import matplotlib.pyplot as plt
-
-    if ax is None:
-        _, ax = plt.subplots(figsize=(5, 5))
-    _one_configuration(arm.resolve(q, limits)[1], "draw_planar")
-    tip = tip or arm.frames[-1]
-    chain = arm.path_to_root(tip)[::-1]
-    pts = np.array([arm.position(name, q, limits=limits)[:2] for name in chain])
-    ax.plot(pts[:, 0], pts[:, 1], "-", color=color, lw=3, alpha=alpha, label=label, solid_capstyle="round")
-    ax.plot(pts[:-1, 0], pts[:-1, 1], "o", color="white", mec=color, mew=2, ms=8, alpha=alpha)
-    ax.plot(pts[-1, 0], pts[-1, 1], "o", color=color, ms=5, alpha=alpha)
-    if target is not None:
-        ax.plot(*target[:2], "x", color="C3", ms=10, mew=2)
-    ax.set_aspect("equal")
-    ax.grid(True, alpha=0.3)
-    ax.set_xlabel("x")
-    ax.set_ylabel("y")
-    return ax
-
-
-# --------------------------------------------------------------------------- lectures 4-8: Cozmo, planar arms
-__all__ += ["path_points", "draw_path", "draw_cozmo", "draw_cozmo_top", "draw_cspace_workspace"]
-
-
 def path_points(tree, i, j, q=None):
     """Frame origins (base frame) along the path from frame i up to the common ancestor and down to j.
 
@@ -318,189 +398,8 @@ def draw_path(tree, i, j, q=None, ax=None, color="purple", label=None):
     return ax
 
 
-def _footprint_xy(tree, q, in_frame):
-    from .robots import cozmo_footprint
-
-    return cozmo_footprint(q, in_frame, tree)
-
-
-def draw_cozmo(q=None, ax=None, tree=None, camera_ray=35.0, title=None):
-    """Cozmo in 3D: its footprint as the body, the lift and the head, and where the camera looks.
-
-    The body is cozmo-tools' collision model, the 95 x 60 mm rectangle centred on
-    ``cor`` (:data:`kinelib.robots.COZMO_FOOTPRINT`), drawn on the floor: no
-    source gives the body's height, so none is drawn.  The frames are
-    :func:`draw_tree`'s triads; the purple dashed line is the camera's z axis
-    (``camera_ray`` mm of it).  Lecture 4, "Cozmo in 3D".
-
-    Parameters
-    ----------
-    q : dict, optional
-        ``{"shoulder": ..., "head": ...}`` in radians.
-    ax : a 3D Axes, optional
-    tree : KinematicTree, optional
-        A :func:`kinelib.robots.cozmo` tree (a new one by default).
-
-    Returns
-    -------
-    The Axes.
-    """
-    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
-
-    from .robots import cozmo
-
-    tree = tree if tree is not None else cozmo()
-    ax = _axes3d(ax)
-    body = [f for f in tree.frames if f != "world"]
-    draw_tree(tree, q, ax=ax, frames=body, axis_length=10, link_color="0.45",
-              bounds=((-75, -55, -5), (55, 55, 80)))
-    corners = _footprint_xy(tree, q, "base")
-    ax.add_collection3d(Poly3DCollection([corners], facecolor="tan", edgecolor="saddlebrown", alpha=0.35))
-    cam = tree.transform("camera", "base", q)
-    ax.plot(*zip(cam[:3, 3], cam[:3, 3] + camera_ray * cam[:3, 2]), color="purple", lw=2, ls="--")
-    ax.view_init(elev=20, azim=-60)
-    ax.set_title(title or "Cozmo: footprint 95 × 60 mm (cozmo-tools' collision model)", fontsize=9)
-    return ax
-
-
-def draw_cozmo_top(ax, pose, q_shoulder=0.0, color="C0", label=None, tree=None):
-    """Cozmo seen from above at a world pose (x, y, heading): footprint, cor, base origin, lift point.
-
-    The outline is the footprint of :data:`kinelib.robots.COZMO_FOOTPRINT`; ○ is
-    the centre of rotation, ■ the base origin, ▲ ``lift_attach``.  Lecture 7,
-    "The centre of rotation as an extra joint".
-
-    Returns
-    -------
-    The Axes.
-    """
-    from .robots import cozmo
-
-    tree = tree if tree is not None else cozmo()
-    q = {"world": pose, "shoulder": q_shoulder}
-    P = {f: tree.position(f, q, in_frame="world") for f in ("base", "cor", "lift_attach")}
-    corners = _footprint_xy(tree, q, "world")
-    ax.fill(corners[:, 0], corners[:, 1], color=color, alpha=0.15)
-    ax.plot(*np.vstack([corners, corners[:1]])[:, :2].T, color=color, lw=2, label=label)
-    ax.plot(*zip(P["base"][:2], P["lift_attach"][:2]), color=color, lw=1.5)
-    ax.plot(*P["base"][:2], "s", color=color, ms=5)
-    ax.plot(*P["cor"][:2], "o", mfc="white", mec=color, ms=7, mew=2)
-    ax.plot(*P["lift_attach"][:2], "^", color=color, ms=8)
-    return ax
-
-
-def draw_cspace_workspace(cw, arm=None, examples=()):
-    """Lecture 5's configuration space beside its work space, the two elbows' layers apart.
-
-    ``cw`` is :func:`kinelib.workspace.lecture5_cspace_workspace`'s dict.  The
-    work space is folded along the stretched arm (θ1 = 0): θ1 and −θ1 put the
-    tip on the same circle, so in one scatter plot one layer hides the other.
-    The middle panel shows the tips of θ1 ≥ 0, the right one those of θ1 ≤ 0,
-    both in the colours of the configuration space; the black outline is the
-    whole work space.  ``examples`` are (θ0, θ1) pairs, marked A, B, C… in
-    both spaces, with the arm drawn when ``arm`` is given.
-
-    Returns
-    -------
-    The figure and its three Axes.
-    """
-    import matplotlib.pyplot as plt
-
-    T0, T1, colours = cw["theta0"], cw["theta1"], cw["colors"]
-    n = int(round(np.sqrt(T0.size)))
-    fig, axes = plt.subplots(1, 3, figsize=(15, 5), gridspec_kw={"width_ratios": [0.8, 1, 1]})
-    ext = np.degrees([T0.min(), T0.max(), T1.min(), T1.max()])
-    axes[0].imshow(colours.reshape(n, n, 3).transpose(1, 0, 2), origin="lower", extent=tuple(ext), aspect="auto")
-    axes[0].axhline(0, color="k", lw=1, ls="--")
-    axes[0].set(xlabel="θ0 (°)", ylabel="θ1 (°)", title="configuration space (joint limits)")
-    for ax, keep, name in [(axes[1], T1 >= 0, "θ1 ≥ 0 (upper half)"), (axes[2], T1 <= 0, "θ1 ≤ 0 (lower half)")]:
-        ax.scatter(cw["x"][keep], cw["y"][keep], c=colours[keep], s=3, linewidths=0)
-        for curve in cw["boundary"]:
-            ax.plot(*curve.T, color="k", lw=0.6)
-        ax.set_title(f"work space: tips of {name}")
-    for k, (a0, a1) in enumerate(examples):
-        name = "ABCDEFGH"[k]
-        axes[0].plot(*np.degrees([a0, a1]), "o", ms=11, mfc="none", mec="k", mew=1.5)
-        axes[0].annotate(name, tuple(np.degrees([a0, a1])), xytext=(8, 6), textcoords="offset points", fontsize=11)
-        ax = axes[1] if a1 >= 0 else axes[2]
-        if arm is not None:
-            draw_planar(arm, {"J0": a0, "J1": a1}, ax=ax, color="k", alpha=0.8)
-            tip = arm.position(arm.frames[-1], {"J0": a0, "J1": a1})[:2]
-            ax.annotate(name, tuple(tip), xytext=(6, 6), textcoords="offset points", fontsize=11)
-    for ax in axes[1:]:                  # after draw_planar, which labels its axes "x" and "y"
-        ax.set_aspect("equal")
-        ax.set(xlabel="x (mm)", ylabel="y (mm)")
-        ax.grid(True, alpha=0.3)
-    return fig, axes
-
-
-# --------------------------------------------------------------------------- lectures 1-3: plane shapes, DH frames, tree graphs
-__all__ += ["homogeneous_columns", "draw_shape", "plane_axes", "draw_triad", "DH_VIEW", "line_of_sight", "draw_dh",
-            "layered_layout", "draw_tree_graph", "structure_graph", "tree_graph"]
-
-def homogeneous_columns(xy):
-    """Points of the plane as the columns of a 4 x N matrix of homogeneous points (z = 0, w = 1).
-
-    Lecture 1 (slide "Homogeneous Coordinates"): stored this way, a whole shape moves with one
-    product ``T @ P``.
-
-    Parameters
-    ----------
-    xy : (N, 2) array_like of (x, y)
-
-    Returns
-    -------
-    (4, N) float array
-
-    Examples
-    --------
-    >>> homogeneous_columns([(1, 2), (3, 4)])
-    array([[1., 3.],
-           [2., 4.],
-           [0., 0.],
-           [1., 1.]])
-    """
-    xy = np.asarray(xy, dtype=float)
-    if xy.ndim != 2 or xy.shape[1] != 2:
-        raise ValueError(f"homogeneous_columns needs an (N, 2) array of (x, y), got shape {xy.shape}")
-    n = len(xy)
-    return np.vstack([xy.T, np.zeros(n), np.ones(n)])
-
-
-def draw_shape(ax, P, **style):
-    """Draw a 4 x N matrix of homogeneous points as a filled outline in the x-y plane.
-
-    Each column is divided by its w before it is drawn (``kinelib.to_cartesian``), so a matrix
-    with a scale entry (lecture 1, "Most General Form") is drawn where its points really are.
-    ``style`` goes to ``ax.plot`` (``color`` also tints the fill).
-
-    Returns
-    -------
-    The (N, 3) Cartesian points drawn.
-    """
-    from .transforms import to_cartesian
-
-    P = np.asarray(P, dtype=float)
-    if P.ndim != 2 or P.shape[0] != 4:
-        raise ValueError(f"draw_shape needs a 4 x N matrix of homogeneous points, got shape {P.shape}")
-    xyz = to_cartesian(P.T)
-    ax.plot(xyz[:, 0], xyz[:, 1], **style)
-    ax.fill(xyz[:, 0], xyz[:, 1], alpha=0.15, color=style.get("color"))
-    return xyz
-
-
-def plane_axes(ax, title="", lim=(-4, 6)):
-    """Square x-y axes from ``lim[0]`` to ``lim[1]``, with a grid and the two coordinate axes drawn."""
-    ax.set_title(title, fontsize=10)
-    ax.set_xlim(*lim)
-    ax.set_ylim(*lim)
-    ax.set_aspect("equal")
-    ax.grid(True, alpha=0.3)
-    ax.set_xlabel("x")
-    ax.set_ylabel("y")
-    ax.axhline(0, color="k", lw=0.6)
-    ax.axvline(0, color="k", lw=0.6)
-    return ax
+# --------------------------------------------------------------------------- lecture 3: the DH explorer
+__all__ += ["draw_triad", "DH_VIEW", "line_of_sight", "draw_dh"]
 
 
 def draw_triad(ax, T, length, tag="", lw=1.5, ls="-", alpha=1.0):
@@ -588,6 +487,10 @@ def draw_dh(d=20.0, theta=30.0, r=40.0, alpha=60.0, q=0.0, ax=None, title=None, 
     ax.view_init(elev=view[0], azim=view[1])
     ax.set_title(title or f"d={d:g}, θ={theta:g}°, r={r:g}, α={alpha:g}°, q={q:g}°", fontsize=10)
     return link
+
+
+# --------------------------------------------------------------------------- lecture 3: trees as graphs
+__all__ += ["layered_layout", "draw_tree_graph", "structure_graph", "tree_graph"]
 
 
 def layered_layout(children, root):
@@ -692,6 +595,228 @@ def tree_graph(tree):
     return children, colours
 
 
+# --------------------------------------------------------------------------- lecture 4: Cozmo in 3D
+__all__ += ["draw_cozmo"]
+
+
+def _footprint_xy(tree, q, in_frame):
+    from .robots import cozmo_footprint
+
+    return cozmo_footprint(q, in_frame, tree)
+
+
+def draw_cozmo(q=None, ax=None, tree=None, camera_ray=35.0, title=None):
+    """Cozmo in 3D: its footprint as the body, the lift and the head, and where the camera looks.
+
+    The body is cozmo-tools' collision model, the 95 x 60 mm rectangle centred on
+    ``cor`` (:data:`kinelib.robots.COZMO_FOOTPRINT`), drawn on the floor: no
+    source gives the body's height, so none is drawn.  The frames are
+    :func:`draw_tree`'s triads; the purple dashed line is the camera's z axis
+    (``camera_ray`` mm of it).  Lecture 4, "Cozmo in 3D".
+
+    Parameters
+    ----------
+    q : dict, optional
+        ``{"shoulder": ..., "head": ...}`` in radians.
+    ax : a 3D Axes, optional
+    tree : KinematicTree, optional
+        A :func:`kinelib.robots.cozmo` tree (a new one by default).
+
+    Returns
+    -------
+    The Axes.
+    """
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    from .robots import cozmo
+
+    tree = tree if tree is not None else cozmo()
+    ax = _axes3d(ax)
+    body = [f for f in tree.frames if f != "world"]
+    draw_tree(tree, q, ax=ax, frames=body, axis_length=10, link_color="0.45",
+              bounds=((-75, -55, -5), (55, 55, 80)))
+    corners = _footprint_xy(tree, q, "base")
+    ax.add_collection3d(Poly3DCollection([corners], facecolor="tan", edgecolor="saddlebrown", alpha=0.35))
+    cam = tree.transform("camera", "base", q)
+    ax.plot(*zip(cam[:3, 3], cam[:3, 3] + camera_ray * cam[:3, 2]), color="purple", lw=2, ls="--")
+    ax.view_init(elev=20, azim=-60)
+    ax.set_title(title or "Cozmo: footprint 95 × 60 mm (cozmo-tools' collision model)", fontsize=9)
+    return ax
+
+
+# --------------------------------------------------------------------------- lecture 5: configuration and work space
+__all__ += ["draw_cspace_workspace"]
+
+
+def draw_cspace_workspace(cw, arm=None, examples=()):
+    """Lecture 5's configuration space beside its work space, the two elbows' layers apart.
+
+    ``cw`` is :func:`kinelib.workspace.lecture5_cspace_workspace`'s dict.  The
+    work space is folded along the stretched arm (θ1 = 0): θ1 and −θ1 put the
+    tip on the same circle, so in one scatter plot one layer hides the other.
+    The middle panel shows the tips of θ1 ≥ 0, the right one those of θ1 ≤ 0,
+    both in the colours of the configuration space; the black outline is the
+    whole work space.  ``examples`` are (θ0, θ1) pairs, marked A, B, C… in
+    both spaces, with the arm drawn when ``arm`` is given.
+
+    Returns
+    -------
+    The figure and its three Axes.
+    """
+    import matplotlib.pyplot as plt
+
+    T0, T1, colours = cw["theta0"], cw["theta1"], cw["colors"]
+    n = int(round(np.sqrt(T0.size)))
+    fig, axes = plt.subplots(1, 3, figsize=(15, 5), gridspec_kw={"width_ratios": [0.8, 1, 1]})
+    ext = np.degrees([T0.min(), T0.max(), T1.min(), T1.max()])
+    axes[0].imshow(colours.reshape(n, n, 3).transpose(1, 0, 2), origin="lower", extent=tuple(ext), aspect="auto")
+    axes[0].axhline(0, color="k", lw=1, ls="--")
+    axes[0].set(xlabel="θ0 (°)", ylabel="θ1 (°)", title="configuration space (joint limits)")
+    for ax, keep, name in [(axes[1], T1 >= 0, "θ1 ≥ 0 (upper half)"), (axes[2], T1 <= 0, "θ1 ≤ 0 (lower half)")]:
+        ax.scatter(cw["x"][keep], cw["y"][keep], c=colours[keep], s=3, linewidths=0)
+        for curve in cw["boundary"]:
+            ax.plot(*curve.T, color="k", lw=0.6)
+        ax.set_title(f"work space: tips of {name}")
+    for k, (a0, a1) in enumerate(examples):
+        name = "ABCDEFGH"[k]
+        axes[0].plot(*np.degrees([a0, a1]), "o", ms=11, mfc="none", mec="k", mew=1.5)
+        axes[0].annotate(name, tuple(np.degrees([a0, a1])), xytext=(8, 6), textcoords="offset points", fontsize=11)
+        ax = axes[1] if a1 >= 0 else axes[2]
+        if arm is not None:
+            draw_planar(arm, {"J0": a0, "J1": a1}, ax=ax, color="k", alpha=0.8)
+            tip = arm.position(arm.frames[-1], {"J0": a0, "J1": a1})[:2]
+            ax.annotate(name, tuple(tip), xytext=(6, 6), textcoords="offset points", fontsize=11)
+    for ax in axes[1:]:                  # after draw_planar, which labels its axes "x" and "y"
+        ax.set_aspect("equal")
+        ax.set(xlabel="x (mm)", ylabel="y (mm)")
+        ax.grid(True, alpha=0.3)
+    return fig, axes
+
+
+# --------------------------------------------------------------------------- lecture 6: orientation
+__all__ += ["view_projection", "draw_triads", "draw_sphere_paths"]
+
+
+def view_projection(elev=20.0, azim=-60.0):
+    """The 2x3 matrix that maps a 3D vector to screen (right, up) as matplotlib's 3D view at (elev, azim) sees it.
+
+    Examples
+    --------
+    >>> np.round(view_projection(0, -90), 12) + 0.0       # looking along +y: x to the right, z up
+    array([[1., 0., 0.],
+           [0., 0., 1.]])
+    """
+    el, az = math.radians(elev), math.radians(azim)
+    right = [-math.sin(az), math.cos(az), 0.0]
+    up = [-math.sin(el) * math.cos(az), -math.sin(el) * math.sin(az), math.cos(el)]
+    return np.array([right, up])
+
+
+def draw_triads(rotations, ax=None, spacing=2.5, labels=None, elev=20.0, azim=-60.0, alpha=1.0):
+    """Draw rotations as x/y/z triads (red, green, blue) in a row, seen from one fixed 3D viewpoint.
+
+    Each triad is projected onto the screen with :func:`view_projection` and drawn
+    in an ordinary 2D Axes, so a row of frames stays large and readable (the base
+    frame's axes, ``np.eye(3)``, look as in a default matplotlib 3D plot).
+
+    Parameters
+    ----------
+    rotations : sequence of (3, 3) matrices (or an (N, 3, 3) stack)
+    ax : a 2D matplotlib Axes, optional (a new figure otherwise)
+    spacing : distance between neighbouring triads' origins (the axes have length 1)
+    labels : list of str, optional, written under each triad
+    elev, azim : the viewpoint, degrees, as in ``Axes3D.view_init``
+
+    Returns
+    -------
+    The Axes; triad k's axis j is the line ``ax.lines[3 * k + j]``.
+    """
+    import matplotlib.pyplot as plt
+
+    from .orientation import check_rotation
+
+    Rs, _ = check_rotation(np.asarray(rotations, dtype=float).reshape(-1, 3, 3), "rotations")
+    if ax is None:
+        _, ax = plt.subplots(figsize=(max(3.0, 1.1 * len(Rs) * spacing / 2.5), 2.4))
+    P = view_projection(elev, azim)
+    for k, R in enumerate(Rs):
+        origin = np.array([k * spacing, 0.0])
+        for j, colour in enumerate("rgb"):
+            ax.plot(*zip(origin, origin + P @ R[:, j]), color=colour, lw=2.2, alpha=alpha,
+                    solid_capstyle="round")
+        if labels is not None:
+            ax.text(origin[0], -1.35, labels[k], ha="center", va="top", fontsize=8)
+    ax.set_xlim(-1.2, (len(Rs) - 1) * spacing + 1.2)
+    ax.set_ylim(-1.9 if labels is not None else -1.2, 1.2)
+    ax.set_aspect("equal")
+    ax.set_axis_off()
+    return ax
+
+
+def draw_sphere_paths(paths, ax=None, labels=None, colors=None):
+    """Draw paths of unit vectors on a wire-frame unit sphere (for slerp against naive interpolation).
+
+    Parameters
+    ----------
+    paths : list of (M, 3) arrays of points (each row is normalised onto the sphere)
+    labels, colors : lists, optional, one per path
+
+    Returns
+    -------
+    The Axes; path k is the line ``ax.lines[2 * k]`` (its end points ``ax.lines[2 * k + 1]``).
+    """
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        ax = plt.figure(figsize=(5, 5)).add_subplot(projection="3d")
+    for k, path in enumerate(paths):
+        p = np.asarray(path, dtype=float).reshape(-1, 3)
+        p = p / np.linalg.norm(p, axis=-1, keepdims=True)
+        ax.plot(*p.T, lw=2.5, color=None if colors is None else colors[k],
+                label=None if labels is None else labels[k])
+        ax.plot(*p[[0, -1]].T, "o", ms=5, color=ax.lines[-1].get_color())
+    u, v = np.meshgrid(np.linspace(0, 2 * math.pi, 25), np.linspace(0, math.pi, 13))
+    ax.plot_wireframe(np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v), color="0.8", lw=0.4)
+    ax.set_box_aspect((1, 1, 1))
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    ax.set_zlabel("z")
+    if labels is not None:
+        ax.legend(fontsize=8, loc="upper left")
+    return ax
+
+
+# --------------------------------------------------------------------------- lecture 7: Cozmo from above
+__all__ += ["draw_cozmo_top"]
+
+
+def draw_cozmo_top(ax, pose, q_shoulder=0.0, color="C0", label=None, tree=None):
+    """Cozmo seen from above at a world pose (x, y, heading): footprint, cor, base origin, lift point.
+
+    The outline is the footprint of :data:`kinelib.robots.COZMO_FOOTPRINT`; ○ is
+    the centre of rotation, ■ the base origin, ▲ ``lift_attach``.  Lecture 7,
+    "The centre of rotation as an extra joint".
+
+    Returns
+    -------
+    The Axes.
+    """
+    from .robots import cozmo
+
+    tree = tree if tree is not None else cozmo()
+    q = {"world": pose, "shoulder": q_shoulder}
+    P = {f: tree.position(f, q, in_frame="world") for f in ("base", "cor", "lift_attach")}
+    corners = _footprint_xy(tree, q, "world")
+    ax.fill(corners[:, 0], corners[:, 1], color=color, alpha=0.15)
+    ax.plot(*np.vstack([corners, corners[:1]])[:, :2].T, color=color, lw=2, label=label)
+    ax.plot(*zip(P["base"][:2], P["lift_attach"][:2]), color=color, lw=1.5)
+    ax.plot(*P["base"][:2], "s", color=color, ms=5)
+    ax.plot(*P["cor"][:2], "o", mfc="white", mec=color, ms=7, mew=2)
+    ax.plot(*P["lift_attach"][:2], "^", color=color, ms=8)
+    return ax
+
+
+# --------------------------------------------------------------------------- lecture 8: a solver's iterates
 __all__ += ["draw_iterates"]
 
 

@@ -22,9 +22,12 @@ numbers give ``(3, 3)`` arrays (or ``(3,)``/``(4,)`` vectors), batches give
 stacks (``(N, 3, 3)`` matrices, ``(N, 3)`` vectors, ``(N,)`` angles), and sympy
 expressions give ``sympy.Matrix`` results.  The "from matrix" functions use
 the formulas of the regular case for symbols (no branch can be taken on a
-symbol); slerp and the drawings are numeric only.  Bad input raises: NaN or infinity, a matrix
+symbol); slerp is numeric only.  Bad input raises: NaN or infinity, a matrix
 that is not a rotation (``RᵀR ≠ I`` or ``det R = −1``, tolerance 1e-6), a zero
 axis, a zero quaternion.
+
+The lecture's pictures of rotations (triads in a row, paths on the sphere)
+are drawing code, in :mod:`kinelib.display` with the other drawings.
 
 Examples
 --------
@@ -40,8 +43,6 @@ True
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from ._backend import as_float_array, build, check_scalar_or_batch, is_symbolic, trig
@@ -51,7 +52,6 @@ __all__ = [
     "rotation_vector_from_matrix", "rotation_log", "matrix_from_rpy", "rpy_from_matrix", "matrix_from_quaternion",
     "quaternion_from_matrix", "quaternion_from_axis_angle", "quaternion_multiply", "quaternion_conjugate",
     "quaternion_slerp", "matrix_slerp", "orientation_error", "check_rotation", "GIMBAL_LOCK_TOL",
-    "draw_triads", "draw_sphere_paths", "view_projection",
 ]
 
 #: ``rpy_from_matrix`` calls a matrix gimbal-locked when ``cos(pitch)`` is below this; it then sets yaw = 0.
@@ -625,93 +625,3 @@ def orientation_error(R_goal, R):
     if batch_g and batch_r and len(G) != len(A):
         raise ValueError(f"R_goal and R stacks disagree in length: {len(G)} vs {len(A)}")
     return _unbatch(rotation_log(G @ np.swapaxes(A, -1, -2)), batch_g or batch_r)
-
-
-# ----------------------------------------------------------------------------- pictures
-
-
-def view_projection(elev=20.0, azim=-60.0):
-    """The 2x3 matrix that maps a 3D vector to screen (right, up) as matplotlib's 3D view at (elev, azim) sees it.
-
-    Examples
-    --------
-    >>> np.round(view_projection(0, -90), 12) + 0.0       # looking along +y: x to the right, z up
-    array([[1., 0., 0.],
-           [0., 0., 1.]])
-    """
-    el, az = math.radians(elev), math.radians(azim)
-    right = [-math.sin(az), math.cos(az), 0.0]
-    up = [-math.sin(el) * math.cos(az), -math.sin(el) * math.sin(az), math.cos(el)]
-    return np.array([right, up])
-
-
-def draw_triads(rotations, ax=None, spacing=2.5, labels=None, elev=20.0, azim=-60.0, alpha=1.0):
-    """Draw rotations as x/y/z triads (red, green, blue) in a row, seen from one fixed 3D viewpoint.
-
-    Each triad is projected onto the screen with :func:`view_projection` and drawn
-    in an ordinary 2D Axes, so a row of frames stays large and readable (the base
-    frame's axes, ``np.eye(3)``, look as in a default matplotlib 3D plot).
-
-    Parameters
-    ----------
-    rotations : sequence of (3, 3) matrices (or an (N, 3, 3) stack)
-    ax : a 2D matplotlib Axes, optional (a new figure otherwise)
-    spacing : distance between neighbouring triads' origins (the axes have length 1)
-    labels : list of str, optional, written under each triad
-    elev, azim : the viewpoint, degrees, as in ``Axes3D.view_init``
-
-    Returns
-    -------
-    The Axes; triad k's axis j is the line ``ax.lines[3 * k + j]``.
-    """
-    import matplotlib.pyplot as plt
-
-    Rs, _ = check_rotation(np.asarray(rotations, dtype=float).reshape(-1, 3, 3), "rotations")
-    if ax is None:
-        _, ax = plt.subplots(figsize=(max(3.0, 1.1 * len(Rs) * spacing / 2.5), 2.4))
-    P = view_projection(elev, azim)
-    for k, R in enumerate(Rs):
-        origin = np.array([k * spacing, 0.0])
-        for j, colour in enumerate("rgb"):
-            ax.plot(*zip(origin, origin + P @ R[:, j]), color=colour, lw=2.2, alpha=alpha,
-                    solid_capstyle="round")
-        if labels is not None:
-            ax.text(origin[0], -1.35, labels[k], ha="center", va="top", fontsize=8)
-    ax.set_xlim(-1.2, (len(Rs) - 1) * spacing + 1.2)
-    ax.set_ylim(-1.9 if labels is not None else -1.2, 1.2)
-    ax.set_aspect("equal")
-    ax.set_axis_off()
-    return ax
-
-
-def draw_sphere_paths(paths, ax=None, labels=None, colors=None):
-    """Draw paths of unit vectors on a wire-frame unit sphere (for slerp against naive interpolation).
-
-    Parameters
-    ----------
-    paths : list of (M, 3) arrays of points (each row is normalised onto the sphere)
-    labels, colors : lists, optional, one per path
-
-    Returns
-    -------
-    The Axes; path k is the line ``ax.lines[2 * k]`` (its end points ``ax.lines[2 * k + 1]``).
-    """
-    import matplotlib.pyplot as plt
-
-    if ax is None:
-        ax = plt.figure(figsize=(5, 5)).add_subplot(projection="3d")
-    for k, path in enumerate(paths):
-        p = np.asarray(path, dtype=float).reshape(-1, 3)
-        p = p / np.linalg.norm(p, axis=-1, keepdims=True)
-        ax.plot(*p.T, lw=2.5, color=None if colors is None else colors[k],
-                label=None if labels is None else labels[k])
-        ax.plot(*p[[0, -1]].T, "o", ms=5, color=ax.lines[-1].get_color())
-    u, v = np.meshgrid(np.linspace(0, 2 * math.pi, 25), np.linspace(0, math.pi, 13))
-    ax.plot_wireframe(np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v), color="0.8", lw=0.4)
-    ax.set_box_aspect((1, 1, 1))
-    ax.set_xlabel("x")
-    ax.set_ylabel("y")
-    ax.set_zlabel("z")
-    if labels is not None:
-        ax.legend(fontsize=8, loc="upper left")
-    return ax

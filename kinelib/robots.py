@@ -1,6 +1,6 @@
 """The course's robots as kinematic trees, with their sources.
 
-Every number here is copied from ``reference/robots.md``, which cites:
+Every number here is copied, once, from ``reference/robots.md``, which cites:
 
 - Cozmo: cozmo-tools, ``cozmo_fsm/cozmo_kin.py`` (newest version,
   2023-02-18), frames in the tree-friendly DH form of ``cozmo_fsm/kine.py``;
@@ -11,25 +11,37 @@ Every number here is copied from ``reference/robots.md``, which cites:
 - AIBO and Chiara: chain *structure* only (the lecture's diagrams); no public
   source for their geometry is in the course's references, so none is invented.
 
+The numbers are public constants, for the trees built here and for anything
+else that needs them (the autograder's specs, tests, benchmarks):
+:data:`CALLIOPE_TABLE` and :data:`COZMO_TABLE` hold each robot's table of
+``reference/robots.md``, frame by frame, as the :class:`~kinelib.tree.Joint`
+rows :func:`calliope` and :func:`cozmo` build their trees from (mm and
+radians), and the ``COZMO_*`` constants are Cozmo's other figures.
+
 Examples
 --------
 >>> import numpy as np
 >>> T = cozmo().transform("shoulder", "base")
 >>> np.round(T[:3, 3], 9)
 array([-39.,   0.,  21.])
+>>> CALLIOPE_TABLE["ARM:elbow"].r, CALLIOPE_TABLE["ARM:wrist"].r       # lecture 7's L1, L2
+(146.45, 122.19)
 """
 
 from __future__ import annotations
 
 import math
+from types import MappingProxyType
 
 import numpy as np
 
-from .tree import KinematicTree
+from .tree import Joint, KinematicTree
 
 __all__ = [
     "cozmo", "calliope", "planar_arm",
+    "CALLIOPE_TABLE", "COZMO_TABLE",
     "COZMO_LIFT_ARM", "COZMO_LIFT_PIVOT_HEIGHT", "COZMO_LIFT_HEIGHT_RANGE", "COZMO_FOOTPRINT",
+    "COZMO_WHEELBASE", "COZMO_FRONT_WHEEL_DIAMETER", "COZMO_HOOK_SPACING", "COZMO_COR_OFFSET_MOTION_MODEL",
     "cozmo_footprint",
     "cozmo_lift_angle", "cozmo_lift_height",
     "CHAIN_STRUCTURES",
@@ -37,20 +49,103 @@ __all__ = [
 
 deg = math.radians
 
-# Cozmo SDK, cozmo/robot.py (reference/robots.md, "Lift, from the Cozmo SDK").
+# ----------------------------------------------------------------------------- Cozmo's numbers
+#: Length of the lift's arm (mm): Cozmo SDK, ``cozmo/robot.py`` (reference/robots.md, "Lift, from the Cozmo SDK").
 COZMO_LIFT_ARM = 66.0
+#: Height of the lift's pivot above the floor (mm), as the SDK measures it (see :func:`cozmo_lift_angle`).
 COZMO_LIFT_PIVOT_HEIGHT = 45.0
+#: The lift's lowest and highest heights (mm), Cozmo SDK.
 COZMO_LIFT_HEIGHT_RANGE = (32.0, 92.0)
-# cozmo-tools, cozmo_fsm/cozmo_kin.py constants.
+#: Distance between the wheels (mm): cozmo-tools, ``cozmo_fsm/cozmo_kin.py``.
 COZMO_WHEELBASE = 45.0
+#: Diameter of the front wheels (mm): cozmo-tools, ``cozmo_fsm/cozmo_kin.py``.
 COZMO_FRONT_WHEEL_DIAMETER = 52.0
+#: Distance between the lift's two hooks (mm): cozmo-tools, ``cozmo_fsm/cozmo_kin.py``.
 COZMO_HOOK_SPACING = 35.0
-COZMO_COR_OFFSET_MOTION_MODEL = -19.7  # the motion model's; the cor frame uses -19.0
-# cozmo-tools, cozmo_fsm/cozmo_kin.py: the cor frame's
-# ``collision_model=Rectangle(point(), dimensions=(95, 60))``, the footprint as a
-# rectangle centred on cor, (x extent, y extent) in mm (reference/robots.md,
-# "Collision model"); cozmo-tools' path planner (rrt.py) checks it.
+#: The centre of rotation's offset along x (mm) in cozmo-tools' motion model; its ``cor`` frame uses −19.0.
+COZMO_COR_OFFSET_MOTION_MODEL = -19.7
+#: Cozmo's footprint, (x extent, y extent) in mm, a rectangle centred on ``cor``: cozmo-tools,
+#: ``cozmo_fsm/cozmo_kin.py``, the cor frame's ``collision_model=Rectangle(point(), dimensions=(95, 60))``
+#: (reference/robots.md, "Collision model"); cozmo-tools' path planner (rrt.py) checks it.
 COZMO_FOOTPRINT = (95.0, 60.0)
+
+
+def _table(*rows):
+    """A robot's table, read-only: frame name -> its :class:`~kinelib.tree.Joint` row, parents first."""
+    return MappingProxyType({row.name: row for row in rows})
+
+
+#: Cozmo's frames, reference/robots.md's table from cozmo-tools' ``cozmo_fsm/cozmo_kin.py``
+#: (2023-02-18), in its units (mm, radians): frame name -> :class:`~kinelib.tree.Joint` (d, θ, r, α,
+#: limits, ...).  The shoulder's limits are the SDK's lift heights 32 .. 92 mm through
+#: :func:`cozmo_lift_angle`'s formula: asin(−13/66) .. asin(47/66).
+COZMO_TABLE = _table(
+    Joint("base", None, description="on the floor below the centre of the front axle"),
+    Joint("world", "base", "world",
+          description="the world frame; q = the robot's (x, y, heading) in the world, from localisation"),
+    Joint("cor", "base", r=-19.0,
+          description="centre of rotation; the footprint (COZMO_FOOTPRINT, 95 x 60 mm) is centred here"),
+    Joint("front_axle", "base", d=26.0, alpha=math.pi / 2, description="front axle"),
+    Joint("back_axle", "base", r=-46.0, alpha=math.pi / 2, description="back axle"),
+    Joint("shoulder", "base", "revolute", d=21.0, r=-39.0, alpha=math.pi / 2,
+          limits=tuple(math.asin((h - COZMO_LIFT_PIVOT_HEIGHT) / COZMO_LIFT_ARM) for h in COZMO_LIFT_HEIGHT_RANGE),
+          description="lift joint; the SDK's lift height h gives q = asin((h − 45)/66)"),
+    Joint("lift_attach", "shoulder", "revolute", r=66.0, follows="shoulder", gain=-1.0,
+          description="distal end of the four-bar; q = −q_shoulder keeps the lift level"),
+    Joint("head", "base", "revolute", d=35.0, r=-10.0, alpha=math.pi / 2, limits=(deg(-25.0), deg(44.5)),
+          description="head joint"),
+    Joint("camera_dummy", "head", theta=-math.pi / 2, r=7.5, alpha=-math.pi / 2,
+          description="intermediate frame on the way to the camera"),
+    Joint("camera", "camera_dummy", d=15.0, theta=-math.pi / 2,
+          description="camera: x right, y down, z forward (out of the lens)"),
+)
+
+
+# ----------------------------------------------------------------------------- Calliope's numbers
+def _kin(name, parent, kind, theta, d, alpha, r, q_offset=0.0, limits=None, description="", continuous=False):
+    """A row of Calliope5KP.kin as reference/robots.md prints it (θ, d, α, r, qOffset, min .. max;
+    angles in degrees), as a :class:`~kinelib.tree.Joint` in radians.  A continuous joint's limits
+    are not angles: they stay as the file gives them."""
+    if limits is not None:
+        limits = (float(limits[0]), float(limits[1])) if continuous else (deg(limits[0]), deg(limits[1]))
+    return Joint(name, parent, kind, d=float(d), theta=deg(theta), r=float(r), alpha=deg(alpha),
+                 q_offset=deg(q_offset), limits=limits, description=description, continuous=continuous)
+
+
+#: Calliope5KP's frames, reference/robots.md's table from Tekkotsu's ``project/ms/config/Calliope5KP.kin``:
+#: frame name -> :class:`~kinelib.tree.Joint` (d, θ, r, α, q_offset, limits; mm, radians).  The two
+#: frames the .kin file leaves unnamed are ``axle`` and ``camera_mount``; ``CameraFrame`` is fixed
+#: (see :func:`calliope`).
+CALLIOPE_TABLE = _table(
+    _kin("BaseFrame", None, "fixed", 0, 0, 0, 0, description="centre of the axle"),
+    _kin("axle", "BaseFrame", "fixed", 0, 30, -90, 0, description="unnamed in the .kin file"),
+    _kin("WHEEL:L", "axle", "revolute", 0, 130.5, 0, 0, limits=(-100, 100), continuous=True),
+    _kin("WHEEL:R", "axle", "revolute", 0, -130.5, 0, 0, limits=(-100, 100), continuous=True),
+    _kin("NECK:pan", "BaseFrame", "revolute", 0, 618.774, 0, 32.685, limits=(-150, 150)),
+    _kin("NECK:tilt", "NECK:pan", "revolute", 0, 62, 90, 0, limits=(-150, 150)),
+    _kin("camera_mount", "NECK:tilt", "fixed", 90, 0, 90, 52.311, description="unnamed in the .kin file"),
+    _kin("CameraFrame", "camera_mount", "fixed", 90, 27.569, 0, 0),
+    _kin("ARM:base", "BaseFrame", "revolute", -45.613, 134.345, 0, 139.95, q_offset=50.613, limits=(-150, 75)),
+    _kin("ARM:shoulder", "ARM:base", "revolute", 0, 0, 90, 102.327, limits=(-57, 150)),
+    _kin("ARM:elbow", "ARM:shoulder", "revolute", 0, 0, 0, 146.45, limits=(-150, 150)),
+    _kin("ARM:wrist", "ARM:elbow", "revolute", 0, 0, 0, 122.19, limits=(-124, 135)),
+    _kin("ARM:wristrot", "ARM:wrist", "revolute", -90, 1.376, -90, 22.5, limits=(-150, 150)),
+    _kin("GripperFrame", "ARM:wristrot", "fixed", 0, 175, 0, 0),
+    _kin("ARM:gripperLeft", "ARM:wristrot", "revolute", 180, 126.44, 90, 17.25, limits=(-150, 150)),
+    _kin("LeftFingerFrame", "ARM:gripperLeft", "fixed", 80, -15, 0, 85),
+    _kin("ARM:gripperRight", "ARM:wristrot", "revolute", 0, 126.44, -90, 17.25, limits=(-150, 150)),
+    _kin("RightFingerFrame", "ARM:gripperRight", "fixed", -80, 15, 0, 85),
+)
+
+
+def _tree(name, source, table):
+    """A :class:`~kinelib.tree.KinematicTree` with one frame per row of ``table`` (parents first)."""
+    t = KinematicTree(name, source=source)
+    for j in table.values():
+        t.add_frame(j.name, j.parent, j.kind, d=j.d, theta=j.theta, r=j.r, alpha=j.alpha, q_offset=j.q_offset,
+                    limits=j.limits, follows=j.follows, gain=j.gain, description=j.description,
+                    continuous=j.continuous)
+    return t
 
 
 def cozmo_lift_angle(height):
@@ -140,26 +235,8 @@ def cozmo() -> KinematicTree:
     >>> np.round(robot.position("head"), 9)
     array([-10.,   0.,  35.])
     """
-    t = KinematicTree("Cozmo", source="cozmo-tools cozmo_fsm/cozmo_kin.py (2023-02-18); Cozmo SDK cozmo/robot.py")
-    t.add_frame("base", description="on the floor below the centre of the front axle")
-    t.add_frame("world", "base", "world",
-                description="the world frame; q = the robot's (x, y, heading) in the world, from localisation")
-    t.add_frame("cor", "base", r=-19.0,
-                description="centre of rotation; the footprint (COZMO_FOOTPRINT, 95 x 60 mm) is centred here")
-    t.add_frame("front_axle", "base", d=26.0, alpha=math.pi / 2, description="front axle")
-    t.add_frame("back_axle", "base", r=-46.0, alpha=math.pi / 2, description="back axle")
-    t.add_frame("shoulder", "base", "revolute", d=21.0, r=-39.0, alpha=math.pi / 2,
-                limits=(math.asin(-13 / 66), math.asin(47 / 66)),
-                description="lift joint; the SDK's lift height h gives q = asin((h − 45)/66)")
-    t.add_frame("lift_attach", "shoulder", "revolute", r=66.0, follows="shoulder", gain=-1.0,
-                description="distal end of the four-bar; q = −q_shoulder keeps the lift level")
-    t.add_frame("head", "base", "revolute", d=35.0, r=-10.0, alpha=math.pi / 2,
-                limits=(deg(-25.0), deg(44.5)), description="head joint")
-    t.add_frame("camera_dummy", "head", theta=-math.pi / 2, r=7.5, alpha=-math.pi / 2,
-                description="intermediate frame on the way to the camera")
-    t.add_frame("camera", "camera_dummy", d=15.0, theta=-math.pi / 2,
-                description="camera: x right, y down, z forward (out of the lens)")
-    return t
+    return _tree("Cozmo", "cozmo-tools cozmo_fsm/cozmo_kin.py (2023-02-18); Cozmo SDK cozmo/robot.py",
+                 COZMO_TABLE)
 
 
 def calliope() -> KinematicTree:
@@ -181,35 +258,7 @@ def calliope() -> KinematicTree:
     >>> robot.parent("GripperFrame")
     'ARM:wristrot'
     """
-    t = KinematicTree("Calliope5KP", source="Tekkotsu project/ms/config/Calliope5KP.kin")
-
-    def add(name, parent, kind, theta, d, alpha, r, q_offset=0.0, limits=None, description="", continuous=False):
-        # a continuous joint's .kin limits are not angles: they stay as the file gives them
-        if limits is not None and kind == "revolute" and not continuous:
-            limits = (deg(limits[0]), deg(limits[1]))
-        t.add_frame(name, parent, kind, theta=deg(theta), d=d, alpha=deg(alpha), r=r,
-                    q_offset=deg(q_offset), limits=limits, description=description, continuous=continuous)
-
-    t.add_frame("BaseFrame", description="centre of the axle")
-    add("axle", "BaseFrame", "fixed", 0, 30, -90, 0, description="unnamed in the .kin file")
-    add("WHEEL:L", "axle", "revolute", 0, 130.5, 0, 0, limits=(-100, 100), continuous=True)
-    add("WHEEL:R", "axle", "revolute", 0, -130.5, 0, 0, limits=(-100, 100), continuous=True)
-    add("NECK:pan", "BaseFrame", "revolute", 0, 618.774, 0, 32.685, limits=(-150, 150))
-    add("NECK:tilt", "NECK:pan", "revolute", 0, 62, 90, 0, limits=(-150, 150))
-    add("camera_mount", "NECK:tilt", "fixed", 90, 0, 90, 52.311, description="unnamed in the .kin file")
-    add("CameraFrame", "camera_mount", "fixed", 90, 27.569, 0, 0)
-    add("ARM:base", "BaseFrame", "revolute", -45.613, 134.345, 0, 139.95, q_offset=50.613,
-        limits=(-150, 75))
-    add("ARM:shoulder", "ARM:base", "revolute", 0, 0, 90, 102.327, limits=(-57, 150))
-    add("ARM:elbow", "ARM:shoulder", "revolute", 0, 0, 0, 146.45, limits=(-150, 150))
-    add("ARM:wrist", "ARM:elbow", "revolute", 0, 0, 0, 122.19, limits=(-124, 135))
-    add("ARM:wristrot", "ARM:wrist", "revolute", -90, 1.376, -90, 22.5, limits=(-150, 150))
-    add("GripperFrame", "ARM:wristrot", "fixed", 0, 175, 0, 0)
-    add("ARM:gripperLeft", "ARM:wristrot", "revolute", 180, 126.44, 90, 17.25, limits=(-150, 150))
-    add("LeftFingerFrame", "ARM:gripperLeft", "fixed", 80, -15, 0, 85)
-    add("ARM:gripperRight", "ARM:wristrot", "revolute", 0, 126.44, -90, 17.25, limits=(-150, 150))
-    add("RightFingerFrame", "ARM:gripperRight", "fixed", -80, 15, 0, 85)
-    return t
+    return _tree("Calliope5KP", "Tekkotsu project/ms/config/Calliope5KP.kin", CALLIOPE_TABLE)
 
 
 def planar_arm(lengths, limits=None, name=None) -> KinematicTree:

@@ -24,11 +24,13 @@ next-nearest ones; with a ``q0`` it starts there and restarts at random.
 When a target cannot be reached the answer is the closest configuration
 found, with ``success=False``.
 
-One target (a student's loop, a slider, a control loop) runs the same rule
-written out for one configuration (:func:`_run_one`: Python numbers, small
-arrays, a 3x3 system solved by hand), because for one row a batch's
-bookkeeping costs more than its arithmetic; its restarts run one after
-another up to the first success (the answer a batch keeps, for fewer
+The step rule (:func:`_advance`, :func:`_step`, :func:`_damped_step`) is
+written once, on numpy operations that serve a batch's arrays and one
+target's numbers alike.  One target (a student's loop, a slider, a control
+loop) runs it on one configuration (:func:`_run_one`: numbers, small arrays,
+the FK of :meth:`Chain.at`, a 3x3 system solved by hand), because for one row
+a batch's bookkeeping costs more than its arithmetic; its restarts run one
+after another up to the first success (the answer a batch keeps, for fewer
 steps).  The chain and the table of default starts are worked out once per
 tree, frame and seed.
 
@@ -47,7 +49,7 @@ array([10., 10.,  0.])
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -141,6 +143,8 @@ class Chain:
         for k, (j, leader) in enumerate(zip(motions, self.route.leaders)):
             if leader in self.column:
                 self._drive[k, self.column[leader]] = j.gain if j.follows else 1.0
+        # True when motion k is solved joint k itself (no follower, none held): then a = q + offsets
+        self._direct = self._drive.shape == (len(motions),) * 2 and np.array_equal(self._drive, np.eye(len(motions)))
         self._slides = np.array([j.kind == "prismatic" for j in motions])
         self._sliding = bool(self._slides.any())
         #: True when :meth:`at` applies: only turns and slides on the route (no planar joint held in q0)
@@ -174,8 +178,9 @@ class Chain:
         :meth:`_one_configuration`), their running products (each motion's axis
         z and origin o in the root frame), and the columns ``z × (p − o)``.
         """
-        a = self._drive @ q + offsets
-        weights = np.ones((len(a), 3))  # (1, cos a, sin a) per motion; (1, ·, a) for a slide
+        a = q + offsets if self._direct else self._drive @ q + offsets
+        weights = np.empty((len(a), 3))  # (1, cos a, sin a) per motion; (1, ·, a) for a slide
+        weights[:, 0] = 1.0
         np.cos(a, out=weights[:, 1])
         np.sin(a, out=weights[:, 2])
         if self._sliding:
@@ -189,7 +194,9 @@ class Chain:
         if self._sliding:
             linear[self._slides] = z[self._slides]
         columns = linear if rows == 3 else np.hstack([linear, z * ~self._slides[:, None]])
-        return T, (self._drive.T @ columns).T
+        # (rows, n), laid out in memory as the product below lays it out, with or without the product:
+        # BLAS picks its kernel by layout, so the solver's products of J round the same either way
+        return T, (np.ascontiguousarray(columns) if self._direct else self._drive.T @ columns).T
 
     def fk(self, q, held=None, with_jacobian=True):
         """Pose of the frame in the root frame, and its geometric Jacobian.
@@ -275,7 +282,11 @@ def _q_matrix(chain, q, N):
         chain.tree.resolve(q, limits="ignore")  # the tree's own clear errors for unknown joints, shapes
     out = np.zeros((N, len(chain.joints)))
     for i, name in enumerate(chain.joints):
-        v = np.asarray(q.get(name, 0.0), dtype=float)
+        v = q.get(name, 0.0)
+        if isinstance(v, (float, int)):  # a number, the common case: no array to check
+            out[:, i] = v
+            continue
+        v = np.asarray(v, dtype=float)
         if v.ndim > 1 or (v.ndim == 1 and v.shape[0] not in (1, N)):
             raise ValueError(f"q0[{name!r}] must be a number or an array of {N} values, got shape {v.shape}")
         out[:, i] = v
@@ -311,12 +322,13 @@ def jacobian(tree, frame, q=None, joints=None):
            [ 1.,  0.]])
     """
     chain = _chain(tree, frame, joints)
-    sizes = {np.size(v) for v in (q or {}).values() if np.ndim(v) == 1}
+    sizes = {np.size(v) for v in (q or {}).values() if not isinstance(v, (float, int)) and np.ndim(v) == 1}
     if len(sizes) > 1:
         raise ValueError(f"joint value batches disagree in size: {sorted(sizes)}")
     batched = bool(sizes)
-    N = sizes.pop() if sizes else 1
-    qm, held = _q_matrix(chain, q, N)
+    qm, held = _q_matrix(chain, q, sizes.pop() if batched else 1)
+    if not batched and chain.one_ready:  # one configuration: the solver's own short way
+        return chain.at(qm[0], chain.motion_offsets(held), 6)[1]
     _, J = chain.fk(qm, held)
     return J if batched else J[0]
 
@@ -380,23 +392,24 @@ class _Problem:
         return _Problem(self.chain, self.kind, self.targets[idx], held, self.weight)
 
     def evaluate(self, q, with_jacobian=True):
-        """Error vector e (N, m), Jacobian (N, m, n), position and orientation residuals."""
+        """Error vector e (N, m), Jacobian (N, m, n), |e|² (N,), position and orientation residuals."""
         position = self.kind == "position"
         C, J = self.chain.columns(q, self.held, (3 if position else 6) if with_jacobian else 0)
         if position:
             e = self.targets - C[3].T
-            return e, J, np.sqrt(np.einsum("ij,ij->i", e, e)), None
+            cost = np.einsum("ij,ij->i", e, e)
+            return e, J, cost, np.sqrt(cost), None
         dp = self.targets[:, :3, 3] - C[3].T
         dr = rotation_error(self.targets[:, :3, :3], C[:3].transpose(2, 1, 0))
         e = np.concatenate([dp, self.weight * dr], axis=1)
         if J is not None:
             J[:, 3:] *= self.weight
-        return e, J, np.linalg.norm(dp, axis=1), np.linalg.norm(dr, axis=1)
+        return e, J, np.einsum("ij,ij->i", e, e), np.linalg.norm(dp, axis=1), np.linalg.norm(dr, axis=1)
 
     def one(self):
         """:meth:`evaluate` for a problem of one target, as a function of one configuration q (n,).
 
-        It returns ``(e, J, cost, pos, rot)``: e (m,), J (m, n), |e|² and the residuals as floats
+        It returns ``(e, J, cost, pos, rot)``: e (m,), J (m, n), |e|² and the residuals as numbers
         (``rot`` None for a position), by :meth:`Chain.at`.
         """
         chain, offsets, target = self.chain, self.chain.motion_offsets(self.held), self.targets[0]
@@ -585,13 +598,16 @@ class _Attempt:
 
 @dataclass
 class _Live:
-    """The batch state of :func:`_run`: the rows still iterating, packed together.
+    """The state of an attempt: for :func:`_run`, a batch's rows still iterating, packed together; for
+    :func:`_run_one`, one target's.
 
-    So the last few slow targets cost one small step each, not a pass over the
-    whole batch.  Every field has one entry per live row.
+    Packed, so the last few slow targets of a batch cost one small step each,
+    not a pass over the whole batch.  In a batch every field has one entry per
+    live row; for one target ``rows`` is None, q, e and J are (n,), (m,) and
+    (m, n), and the other fields are numbers.
     """
 
-    rows: np.ndarray  # which rows of the run these are
+    rows: np.ndarray | None  # which rows of the run these are
     q: np.ndarray  # (N, n) joint values
     e: np.ndarray  # (N, m) error: target − reached (position, then weighted orientation)
     J: np.ndarray  # (N, m, n) its Jacobian (weighted like e)
@@ -605,15 +621,19 @@ class _Live:
     iters: np.ndarray  # steps taken
 
     @classmethod
-    def start(cls, problem, q, settings):
-        e, J, pos, rot = problem.evaluate(q)
+    def start(cls, evaluate, q, settings):
+        """The state at ``q``: (N, n) for a batch, (n,) for one target; ``evaluate`` as in :func:`_advance`."""
+        e, J, cost, pos, rot = evaluate(q)
+        if q.ndim == 1:  # plain numbers: quicker than numpy's scalars in the rule's arithmetic
+            scale = max(float(np.einsum("mi,mi->", J, J)) / len(q), 1e-12)
+            return cls(None, q, e, J, pos, rot, cost, settings.first_damping(scale), scale, 0, False, 0)
         N, n = q.shape
         scale = np.maximum(np.einsum("nmi,nmi->n", J, J) / n, 1e-12)
-        return cls(np.arange(N), q, e, J, pos, rot, np.einsum("ij,ij->i", e, e), settings.first_damping(scale),
-                   scale, np.zeros(N, dtype=int), np.zeros(N, dtype=bool), np.zeros(N, dtype=int))
+        return cls(np.arange(N), q, e, J, pos, rot, cost, settings.first_damping(scale), scale,
+                   np.zeros(N, dtype=int), np.zeros(N, dtype=bool), np.zeros(N, dtype=int))
 
     def take(self, keep):
-        """The rows where ``keep`` is True, as a new state."""
+        """The rows where ``keep`` is True, as a new state (a batch's)."""
         return _Live(*(_rows(getattr(self, name), keep) for name in _LIVE_FIELDS))
 
 
@@ -624,60 +644,68 @@ def _rows(x, keep):
     return None if x is None else x[keep]
 
 
-def _choose(accept, new, old):
-    """``new`` in the accepted rows, ``old`` in the others (None stays None)."""
-    if new is None or accept.all():
-        return new
-    return np.where(accept.reshape(accept.shape + (1,) * (new.ndim - 1)), new, old)
+# ------------------------------------------------------------------------------------------ the step rule
+# Written once, for a batch (arrays, a row per target) and for one target (numbers, q (n,), J (m, n)):
+# numpy's operators serve both.  The few small helpers that look at which they have (_where, _larger,
+# _largest_move, _choose, _blocked, _plus_damping and the products _jt ... _dot) compute the same thing
+# both ways, in the form that is quick for it: numpy for a batch, plain Python or one matrix product
+# for one target.
+def _advance(evaluate, live, settings, patience, lo, hi):
+    """One step of the rule: the next state (a rejected step leaves q as it was).
 
-
-def _run(problem, q, settings, patience=None):
-    """Iterate the step rule on a batch from ``q``; returns an :class:`_Attempt`, one row per target.
-
-    With ``patience`` (LM only, when a restart follows) an attempt gives up
-    after that many steps in a row that each lower its error by less than
-    1 %: it is settling into a local minimum that is not a solution (quadratic
-    convergence to a solution is much faster), and a fresh start is cheaper
-    than the tail; :func:`solve` polishes the best attempt at the end.
+    A damped step (:func:`_step`), clipped onto the limits ``lo, hi``; "lm"
+    keeps it when it lowers |e|² (then λ shrinks), else undoes it (λ grows).
+    An attempt is stuck when λ is huge, when q no longer moves, or
+    (``patience``) after that many steps in a row without progress.
+    ``evaluate(q)`` gives ``(e, J, |e|², position residual, orientation
+    residual)``: :meth:`_Problem.evaluate` for a batch, :meth:`_Problem.one`'s
+    function for one target.
     """
-    chain = problem.chain
-    live = _Live.start(problem, np.clip(q, chain.lower, chain.upper), settings)
-    out = _Attempt.blank(live.q, live.rot is not None)
-    sub = problem  # the targets of the live rows
-    for step in range(settings.max_iter + 1):
-        finished = settings.reached(live.pos, live.rot) | live.stuck
-        if finished.any():  # write the finished rows out and pack the rest
-            out.record(live, finished)
-            live = live.take(~finished)
-            sub = problem.subset(live.rows)
-        if live.rows.size == 0 or step == settings.max_iter:
-            break
-        live = _advance(sub, live, settings, patience)
-    out.record(live)  # the rows out of steps
-    return out
-
-
-def _advance(problem, live, settings, patience):
-    """One step of the rule for every live row: the next state (a rejected step leaves its row's q as it was)."""
-    chain = problem.chain
-    dq = _step(settings.method, live.J, live.e, live.lam, live.q, chain.lower, chain.upper)
-    q = np.clip(live.q + dq, chain.lower, chain.upper)
-    e, J, pos, rot = problem.evaluate(q)
-    cost = np.einsum("ij,ij->i", e, e)
-    lm = settings.method == "lm"
-    accept = cost < live.cost if lm else np.ones(len(q), dtype=bool)
-    moved = np.abs(q - live.q).max(axis=1)
-    new = dict(q=q, e=e, J=J, pos=pos, rot=rot, cost=cost)
-    kept = {k: _choose(accept, v, getattr(live, k)) for k, v in new.items()}
-    if not lm:
-        return replace(live, **kept, iters=live.iters + 1, stuck=moved < settings.step_tol)
-    lam = np.maximum(np.where(accept, SHRINK * live.lam, GROW * live.lam), LEAST_DAMPING * live.scale)
+    q = np.minimum(np.maximum(live.q + _step(settings.method, live.J, live.e, live.lam, live.q, lo, hi), lo), hi)
+    e, J, cost, pos, rot = evaluate(q)
+    moved = _largest_move(q, live.q)
+    if settings.method != "lm":  # damped least squares and gradient descent take every step
+        return _Live(live.rows, q, e, J, pos, rot, cost, live.lam, live.scale, live.slow,
+                     stuck=moved < settings.step_tol, iters=live.iters + 1)
+    accept = cost < live.cost
+    lam = _larger(_where(accept, SHRINK * live.lam, GROW * live.lam), LEAST_DAMPING * live.scale)
     stuck = (lam > MOST_DAMPING * live.scale) | (accept & (moved < settings.step_tol))
     slow = live.slow
     if patience:
-        slow = np.where(accept & (cost < PROGRESS * live.cost), 0, slow + 1)
-        stuck |= slow >= patience
-    return replace(live, **kept, iters=live.iters + 1, lam=lam, stuck=stuck, slow=slow)
+        slow = _where(accept & (cost < PROGRESS * live.cost), 0, slow + 1)
+        stuck = stuck | (slow >= patience)
+
+    def kept(new, old):
+        return _choose(accept, new, old)
+    return _Live(live.rows, kept(q, live.q), kept(e, live.e), kept(J, live.J), kept(pos, live.pos),
+                 kept(rot, live.rot), kept(cost, live.cost), lam, live.scale, slow, stuck, live.iters + 1)
+
+
+def _where(cond, a, b):
+    """``np.where(cond, a, b)`` for a batch; for one target (``cond`` a bool) the plain choice."""
+    return np.where(cond, a, b) if isinstance(cond, np.ndarray) else (a if cond else b)
+
+
+def _larger(a, b):
+    """``np.maximum(a, b)`` for a batch, ``max`` for one target's numbers."""
+    return np.maximum(a, b) if isinstance(a, np.ndarray) else max(a, b)
+
+
+def _largest_move(q_new, q):
+    """``max |q_new − q|`` over the joints: per row for a batch, a number for one target."""
+    d = q_new - q
+    return np.abs(d).max(axis=1) if d.ndim == 2 else max(map(abs, d.tolist()))
+
+
+def _choose(accept, new, old):
+    """``new`` in the accepted rows, ``old`` in the others (None stays None); one target's ``accept`` is a bool."""
+    if new is None:
+        return None
+    if not isinstance(accept, np.ndarray):
+        return new if accept else old
+    if accept.all():
+        return new
+    return np.where(accept.reshape(accept.shape + (1,) * (new.ndim - 1)), new, old)
 
 
 def _step(method, J, e, lam, q, lo, hi):
@@ -686,127 +714,99 @@ def _step(method, J, e, lam, q, lo, hi):
     Clipping such a joint's step instead would leave the others crawling along the limit.
     """
     if method == "gd":
-        g = np.einsum("nmi,nm->ni", J, e)  # Jᵀe: minus the gradient of ½|e|²
-        Jg = np.einsum("nmi,ni->nm", J, g)
-        alpha = np.einsum("ni,ni->n", g, g) / np.maximum(np.einsum("nm,nm->n", Jg, Jg), 1e-300)
-        dq = alpha[:, None] * g
+        g = _jt(J, e)  # Jᵀe: minus the gradient of ½|e|²
+        Jg = _j(J, g)
+        alpha = _dot(g, g) / _larger(_dot(Jg, Jg), 1e-300)  # Buss's step length
+        dq = np.expand_dims(alpha, -1) * g
     else:
-        dq = _damped_step(J, e, lam)
-    blocked = ((q <= lo) & (dq < 0)) | ((q >= hi) & (dq > 0))
-    rows = np.flatnonzero(blocked.any(axis=1))
-    if rows.size:
-        Jb = J[rows] * ~blocked[rows][:, None, :]
-        if method == "gd":
-            dq[rows] = np.einsum("nmi,nm->ni", Jb, e[rows]) * alpha[rows, None]
-        else:
-            dq[rows] = _damped_step(Jb, e[rows], lam[rows])
+        alpha, dq = None, _damped_step(J, e, lam)
+    blocked = _blocked(q, dq, lo, hi)
+    if blocked is None:
+        return dq
+
+    def again(J, e, lam, alpha):  # the same step for J with the blocked joints' columns zeroed
+        return _jt(J, e) * np.expand_dims(alpha, -1) if method == "gd" else _damped_step(J, e, lam)
+    if q.ndim == 1:
+        return again(J * ~blocked, e, lam, alpha)
+    rows = np.flatnonzero(blocked.any(axis=1))  # the rows (targets) with a blocked joint
+    dq[rows] = again(J[rows] * ~blocked[rows, None, :], e[rows], lam[rows], None if alpha is None else alpha[rows])
     return dq
 
 
+def _pressed(q, dq, lo, hi):
+    """A joint at its lower limit that the step pushes down, or at its upper limit pushed up (numbers or arrays)."""
+    return ((q <= lo) & (dq < 0)) | ((q >= hi) & (dq > 0))
+
+
+def _blocked(q, dq, lo, hi):
+    """:func:`_pressed` for every joint (of every row), or None when no joint is."""
+    if q.ndim == 1:  # a handful of joints: plain Python is quickest
+        mask = list(map(_pressed, q.tolist(), dq.tolist(), lo.tolist(), hi.tolist()))
+        return np.array(mask) if any(mask) else None
+    mask = _pressed(q, dq, lo, hi)
+    return mask if mask.any() else None
+
+
 def _damped_step(J, e, lam):
-    """``(JᵀJ + λI)⁻¹ Jᵀe`` for a batch, by the smaller of two equal formulas.
+    """``(JᵀJ + λI)⁻¹ Jᵀe`` by the smaller of two equal formulas; J is (N, m, n) for a batch, (m, n) for one.
 
     With fewer task rows m than joints n (a position for a 5-joint arm) it is
     computed as ``Jᵀ (JJᵀ + λI)⁻¹ e``: the same vector, an m×m system.
     """
-    m, n = J.shape[1:]
-    if m < n:
-        A = np.einsum("nik,njk->nij", J, J) + lam[:, None, None] * np.eye(m)
-        b = e
-    else:
-        A = np.einsum("nmi,nmj->nij", J, J) + lam[:, None, None] * np.eye(n)
-        b = np.einsum("nmi,nm->ni", J, e)
+    m, n = J.shape[-2:]
+    A, b = (_jjt(J), e) if m < n else (_jtj(J), _jt(J, e))
+    x = _solve(_plus_damping(A, lam), b)
+    return _jt(J, x) if m < n else x
+
+
+def _plus_damping(A, lam):
+    """``A + λI``: one matrix (A is new: λ goes onto its diagonal in place), or a stack with one λ per matrix."""
+    if A.ndim == 2:
+        A.flat[:: len(A) + 1] += lam
+        return A
+    return A + lam[:, None, None] * np.eye(A.shape[-1])
+
+
+# The products of the rule, for one target (J (m, n), vectors (m,) or (n,): matrix products) or row by
+# row for a batch (J (N, m, n), vectors (N, m) or (N, n): einsum)
+def _jt(J, v):
+    """``Jᵀ v``."""
+    return J.T @ v if J.ndim == 2 else np.einsum("nmi,nm->ni", J, v)
+
+
+def _j(J, v):
+    """``J v``."""
+    return J @ v if J.ndim == 2 else np.einsum("nmi,ni->nm", J, v)
+
+
+def _jjt(J):
+    """``J Jᵀ``."""
+    return J @ J.T if J.ndim == 2 else np.einsum("nik,njk->nij", J, J)
+
+
+def _jtj(J):
+    """``Jᵀ J``."""
+    return J.T @ J if J.ndim == 2 else np.einsum("nmi,nmj->nij", J, J)
+
+
+def _dot(u, v):
+    """``u · v``: a number for one target's vectors, one per row for a batch."""
+    return float(u @ v) if u.ndim == 1 else np.einsum("ni,ni->n", u, v)
+
+
+def _solve(A, b):
+    """x with ``A x = b``: a stack of systems, or one (one target's 3x3 by :func:`_solve3`).
+
+    At a singular A (damping 0 at a singularity) the pseudo-inverse
+    (Gauss-Newton) step.
+    """
+    x = _solve3(A, b) if A.shape == (3, 3) else None
+    if x is not None:
+        return x
     try:
-        x = np.linalg.solve(A, b[..., None])[..., 0]
-    except np.linalg.LinAlgError:  # damping 0 at a singularity: the pseudo-inverse (Gauss-Newton) step
-        x = (np.linalg.pinv(A) @ b[..., None])[..., 0]
-    return np.einsum("nmi,nm->ni", J, x) if m < n else x
-
-
-# ------------------------------------------------------------------------------------------ one target
-def _run_one(problem, q, settings, patience=None):
-    """:func:`_run` for a problem of one target: lecture 8's loop (numerical IK), written out for one configuration.
-
-    The same rule, step for step (the same numbers up to round-off): a damped
-    step, clipped onto the limits; kept when it lowers |e|² (then λ shrinks),
-    else undone (λ grows); stop at the target, when λ is huge, when q no
-    longer moves, or (``patience``) after that many steps without progress.
-    """
-    chain = problem.chain
-    lo, hi, n = chain.lower, chain.upper, len(chain.joints)
-    limits = list(zip(lo.tolist(), hi.tolist()))
-    evaluate = problem.one()
-    q = np.minimum(np.maximum(q[0], lo), hi)
-    e, J, cost, pos, rot = evaluate(q)
-    scale = max(float(np.einsum("mi,mi->", J, J)) / n, 1e-12)
-    lam = settings.first_damping(scale)
-    lm = settings.method == "lm"
-    slow, stuck, steps = 0, False, 0
-    while not (stuck or settings.reached(pos, rot)) and steps < settings.max_iter:
-        q_new = np.minimum(np.maximum(q + _step_one(settings.method, J, e, lam, q, limits), lo), hi)
-        e_new, J_new, cost_new, pos_new, rot_new = evaluate(q_new)
-        steps += 1
-        accept = cost_new < cost or not lm
-        moved = max(map(abs, (q_new - q).tolist()))
-        progress = accept and cost_new < PROGRESS * cost
-        if accept:
-            q, e, J, cost, pos, rot = q_new, e_new, J_new, cost_new, pos_new, rot_new
-        if not lm:
-            stuck = moved < settings.step_tol
-            continue
-        lam = max(SHRINK * lam if accept else GROW * lam, LEAST_DAMPING * scale)
-        stuck = lam > MOST_DAMPING * scale or (accept and moved < settings.step_tol)
-        if patience:
-            slow = 0 if progress else slow + 1
-            stuck = stuck or slow >= patience
-    return _Attempt(q[None].copy(), np.array([pos]), None if rot is None else np.array([rot]),
-                    np.array([steps]), np.array([bool(stuck)]))
-
-
-def _run_each(problem, starts, settings, patience):
-    """One target's restarts, one after another by :func:`_run_one`, up to the first that succeeds.
-
-    A batch would run them all and keep the first success in this order (see
-    :meth:`_Best.offer`): the same answer, for fewer steps.  Returns the
-    :class:`_Attempt` of the starts tried.
-    """
-    tried = []
-    for q in starts:
-        tried.append(_run_one(problem, q[None], settings, patience))
-        if settings.reached(tried[-1].pos, tried[-1].rot)[0]:
-            break
-    return _Attempt.joined(tried)
-
-
-def _step_one(method, J, e, lam, q, limits):
-    """:func:`_step` for one configuration: J (m, n), e (m,), q (n,), limits a list of (lo, hi)."""
-    if method == "gd":
-        g = J.T @ e
-        Jg = J @ g
-        alpha = float(g @ g) / max(float(Jg @ Jg), 1e-300)
-        dq = alpha * g
-    else:
-        dq = _damped_step_one(J, e, lam)
-    blocked = [(x <= low and d < 0) or (x >= high and d > 0)  # a handful of joints: plain Python is quickest
-               for x, d, (low, high) in zip(q.tolist(), dq.tolist(), limits)]
-    if any(blocked):
-        Jb = J * ~np.array(blocked)
-        dq = (Jb.T @ e) * alpha if method == "gd" else _damped_step_one(Jb, e, lam)
-    return dq
-
-
-def _damped_step_one(J, e, lam):
-    """:func:`_damped_step` for one configuration; a 3x3 system (a position) is solved by :func:`_solve3`."""
-    m, n = J.shape
-    A, b = (J @ J.T, e) if m < n else (J.T @ J, J.T @ e)
-    A.flat[:: len(A) + 1] += lam  # + λI
-    x = _solve3(A, b) if len(A) == 3 else None
-    if x is None:
-        try:
-            x = np.linalg.solve(A, b)
-        except np.linalg.LinAlgError:  # damping 0 at a singularity: the pseudo-inverse (Gauss-Newton) step
-            x = np.linalg.pinv(A) @ b
-    return J.T @ x if m < n else x
+        return np.linalg.solve(A, b[..., None])[..., 0]
+    except np.linalg.LinAlgError:
+        return (np.linalg.pinv(A) @ b[..., None])[..., 0]
 
 
 def _solve3(A, b):
@@ -828,6 +828,65 @@ def _solve3(A, b):
     if not abs(det) > 1e-12 * size:
         return None
     return np.array([A00 * u + A10 * v + A20 * w, A01 * u + A11 * v + A21 * w, A02 * u + A12 * v + A22 * w]) / det
+
+
+# ------------------------------------------------------------------------------------------ the attempts
+def _run(problem, q, settings, patience=None):
+    """Iterate the step rule on a batch from ``q``; returns an :class:`_Attempt`, one row per target.
+
+    With ``patience`` (LM only, when a restart follows) an attempt gives up
+    after that many steps in a row that each lower its error by less than
+    1 %: it is settling into a local minimum that is not a solution (quadratic
+    convergence to a solution is much faster), and a fresh start is cheaper
+    than the tail; :func:`solve` polishes the best attempt at the end.
+    """
+    lo, hi = problem.chain.lower, problem.chain.upper
+    live = _Live.start(problem.evaluate, np.minimum(np.maximum(q, lo), hi), settings)
+    out = _Attempt.blank(live.q, live.rot is not None)
+    sub = problem  # the targets of the live rows
+    for step in range(settings.max_iter + 1):
+        finished = settings.reached(live.pos, live.rot) | live.stuck
+        if finished.any():  # write the finished rows out and pack the rest
+            out.record(live, finished)
+            live = live.take(~finished)
+            sub = problem.subset(live.rows)
+        if live.rows.size == 0 or step == settings.max_iter:
+            break
+        live = _advance(sub.evaluate, live, settings, patience, lo, hi)
+    out.record(live)  # the rows out of steps
+    return out
+
+
+def _run_one(problem, q, settings, patience=None):
+    """:func:`_run` for a problem of one target: the same rule (:func:`_advance`) on one configuration.
+
+    For one row a batch's bookkeeping costs more than its arithmetic, so the
+    state is one target's (numbers, small arrays; :meth:`_Problem.one` does the
+    forward kinematics by :meth:`Chain.at`) and nothing is packed: the loop
+    simply stops at the target, when stuck, or out of steps.
+    """
+    lo, hi = problem.chain.lower, problem.chain.upper
+    evaluate = problem.one()
+    live = _Live.start(evaluate, np.minimum(np.maximum(q[0], lo), hi), settings)
+    while not (live.stuck or settings.reached(live.pos, live.rot)) and live.iters < settings.max_iter:
+        live = _advance(evaluate, live, settings, patience, lo, hi)
+    return _Attempt(live.q[None].copy(), np.array([live.pos]), None if live.rot is None else np.array([live.rot]),
+                    np.array([live.iters]), np.array([bool(live.stuck)]))
+
+
+def _run_each(problem, starts, settings, patience):
+    """One target's restarts, one after another by :func:`_run_one`, up to the first that succeeds.
+
+    A batch would run them all and keep the first success in this order (see
+    :meth:`_Best.offer`): the same answer, for fewer steps.  Returns the
+    :class:`_Attempt` of the starts tried.
+    """
+    tried = []
+    for q in starts:
+        tried.append(_run_one(problem, q[None], settings, patience))
+        if settings.reached(tried[-1].pos, tried[-1].rot)[0]:
+            break
+    return _Attempt.joined(tried)
 
 
 # ------------------------------------------------------------------------------------------ the search

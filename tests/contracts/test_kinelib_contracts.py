@@ -9,6 +9,7 @@ the repository's own outputs or solutions.
 
 from __future__ import annotations
 
+import importlib.util
 import math
 import subprocess
 import sys
@@ -56,27 +57,19 @@ def _dh(d, theta, r, alpha):
                      [0, 0, 0, 1.0]])
 
 
-# reference/robots.md, Calliope5KP table: name -> (parent, type, θ°, d, α°, r, qOffset°, limits°)
-CALLIOPE = {
-    "BaseFrame": (None, "fixed", 0, 0, 0, 0, 0, None),
-    "axle": ("BaseFrame", "fixed", 0, 30, -90, 0, 0, None),
-    "WHEEL:L": ("axle", "revolute", 0, 130.5, 0, 0, 0, None),
-    "WHEEL:R": ("axle", "revolute", 0, -130.5, 0, 0, 0, None),
-    "NECK:pan": ("BaseFrame", "revolute", 0, 618.774, 0, 32.685, 0, (-150, 150)),
-    "NECK:tilt": ("NECK:pan", "revolute", 0, 62, 90, 0, 0, (-150, 150)),
-    "camera_mount": ("NECK:tilt", "fixed", 90, 0, 90, 52.311, 0, None),
-    "CameraFrame": ("camera_mount", "fixed", 90, 27.569, 0, 0, 0, None),
-    "ARM:base": ("BaseFrame", "revolute", -45.613, 134.345, 0, 139.95, 50.613, (-150, 75)),
-    "ARM:shoulder": ("ARM:base", "revolute", 0, 0, 90, 102.327, 0, (-57, 150)),
-    "ARM:elbow": ("ARM:shoulder", "revolute", 0, 0, 0, 146.45, 0, (-150, 150)),
-    "ARM:wrist": ("ARM:elbow", "revolute", 0, 0, 0, 122.19, 0, (-124, 135)),
-    "ARM:wristrot": ("ARM:wrist", "revolute", -90, 1.376, -90, 22.5, 0, (-150, 150)),
-    "GripperFrame": ("ARM:wristrot", "fixed", 0, 175, 0, 0, 0, None),
-    "ARM:gripperLeft": ("ARM:wristrot", "revolute", 180, 126.44, 90, 17.25, 0, (-150, 150)),
-    "LeftFingerFrame": ("ARM:gripperLeft", "fixed", 80, -15, 0, 85, 0, None),
-    "ARM:gripperRight": ("ARM:wristrot", "revolute", 0, 126.44, -90, 17.25, 0, (-150, 150)),
-    "RightFingerFrame": ("ARM:gripperRight", "fixed", -80, 15, 0, 85, 0, None),
-}
+def _robots_reference():
+    """tests/kinelib/robots_reference.py, loaded by its path (the test folders are not packages)."""
+    path = ROOT / "tests" / "kinelib" / "robots_reference.py"
+    spec = importlib.util.spec_from_file_location("robots_reference", path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # where its dataclass looks its module up
+    spec.loader.exec_module(module)
+    return module
+
+
+# reference/robots.md's Calliope5KP table, read from the document itself: frame name -> row
+# (parent, kind, θ, d, α, r, q_offset, limits; mm, radians)
+CALLIOPE = _robots_reference().reference_table("Calliope5KP")
 CALLIOPE_NAMED = ["BaseFrame", "WHEEL:L", "WHEEL:R", "NECK:pan", "NECK:tilt", "CameraFrame",
                   "ARM:base", "ARM:shoulder", "ARM:elbow", "ARM:wrist", "ARM:wristrot", "GripperFrame",
                   "ARM:gripperLeft", "LeftFingerFrame", "ARM:gripperRight", "RightFingerFrame"]
@@ -91,18 +84,19 @@ def _calliope_to_base(frame, q):
     """Independent FK from the reference/robots.md table: the frame's link frame in BaseFrame."""
     T = np.eye(4)
     while frame is not None:
-        parent, kind, th, d, al, r, off, _ = CALLIOPE[frame]
-        link = _dh(d, math.radians(th), r, math.radians(al))
-        if kind == "revolute":
-            link = link @ _rz(q.get(frame, 0.0) + math.radians(off))
+        row = CALLIOPE[frame]
+        link = _dh(row.d, row.theta, row.r, row.alpha)
+        if row.kind == "revolute":
+            link = link @ _rz(q.get(frame, 0.0) + row.q_offset)
         T = link @ T
-        frame = parent
+        frame = row.parent
     return T
 
 
 def _random_calliope_q(rng):
-    return {name: math.radians(rng.uniform(*row[7])) for name, row in CALLIOPE.items()
-            if row[1] == "revolute" and row[7] is not None}
+    # the arm's and neck's joints (the wheels' .kin range -100 .. 100 is not an angle: they stay at 0)
+    return {name: rng.uniform(*row.limits) for name, row in CALLIOPE.items()
+            if row.kind == "revolute" and not name.startswith("WHEEL")}
 
 
 # --------------------------------------------------------------------------- import and transforms
@@ -196,9 +190,9 @@ def test_calliope_frame_names_and_tree():
     # only the two frames reference/robots.md leaves unnamed may be added
     assert len(t.frames) == len(CALLIOPE_NAMED) + 2
     for name in CALLIOPE_NAMED:
-        parent = CALLIOPE[name][0]
+        parent = CALLIOPE[name].parent
         if parent in ("axle", "camera_mount"):  # unnamed in the .kin: any name, same grandparent
-            assert t.parent(t.parent(name)) == CALLIOPE[parent][0], name
+            assert t.parent(t.parent(name)) == CALLIOPE[parent].parent, name
         else:
             assert t.parent(name) == parent, name
 

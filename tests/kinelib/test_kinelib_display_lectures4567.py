@@ -1,4 +1,4 @@
-"""The drawings lectures 4-7 import from kinelib.display, and Cozmo's footprint.
+"""The drawings lectures 4-8 import from kinelib.display, and Cozmo's footprint.
 
 Expected values are worked out by hand from reference/robots.md (the cor frame 19 mm
 behind the base origin, cozmo-tools' 95 x 60 mm collision rectangle about it, the
@@ -183,6 +183,59 @@ def test_cspace_workspace_puts_each_elbow_layer_in_its_own_panel():
         assert ax.get_xlabel() == "x (mm)"
     # each example's label sits in the panel of its elbow
     assert [t.get_text() for t in axes[1].texts] == ["A"] and [t.get_text() for t in axes[2].texts] == ["B"]
+
+
+# --------------------------------------------------------------------------- lecture 6: pictures of rotations
+RZ_90 = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])  # RotZ(90°): x -> y, y -> -x
+
+
+def test_view_projection_matches_matplotlib_3d_view():
+    from mpl_toolkits.mplot3d import proj3d
+
+    ax = plt.figure().add_subplot(projection="3d")
+    ax.view_init(elev=20, azim=-60)
+    ax.set_proj_type("ortho")
+    ax.set_xlim(-1, 1)
+    ax.set_ylim(-1, 1)
+    ax.set_zlim(-1, 1)
+    ax.set_box_aspect((1, 1, 1))
+    ax.figure.canvas.draw()
+    M = ax.get_proj()
+    P = display.view_projection(20, -60)
+
+    def screen(v):
+        return np.array(proj3d.proj_transform(*v, M)[:2])
+    o = screen((0, 0, 0))
+    for v in np.eye(3):                    # the screen directions of the base axes agree up to one scale
+        s = screen(v) - o
+        # matplotlib projects through its own 4x4 view matrices, equal up to round-off: 1e-6 is far
+        # above that and far below a wrong axis (whose direction would be off by degrees)
+        assert np.allclose(s / np.linalg.norm(s), P @ v / np.linalg.norm(P @ v), atol=1e-6, rtol=0)
+
+
+def test_draw_triads_draws_each_rotation_columns():
+    # seen from -y (elev 0, azim -90): x to the right, z up, y away from the viewer
+    ax = display.draw_triads([np.eye(3), RZ_90], spacing=3.0, labels=["I", "Rz"], elev=0, azim=-90)
+    assert len(ax.lines) == 6
+    # the ends are a sum and a product of exact small numbers with cos/sin of 0 and -90°: round-off only
+    x, y = ax.lines[3].get_data()             # triad 1's x axis: Rz·e_x = e_y, end-on from this view
+    assert np.allclose([x[0], y[0]], [3, 0], atol=1e-12) and np.allclose([x[1], y[1]], [3, 0], atol=1e-12)
+    x, y = ax.lines[4].get_data()             # its y axis: Rz·e_y = −e_x, to the left
+    assert np.allclose([x[1], y[1]], [2, 0], atol=1e-12)
+    x, y = ax.lines[2].get_data()             # triad 0's z axis points up
+    assert np.allclose([x[1], y[1]], [0, 1], atol=1e-12)
+    assert [t.get_text() for t in ax.texts] == ["I", "Rz"]
+    with pytest.raises(ValueError):
+        display.draw_triads([np.diag([1.0, 1.0, -1.0])])
+
+
+def test_draw_sphere_paths_puts_points_on_the_sphere():
+    path = np.array([[2.0, 0, 0], [1, 1, 0], [0, 3, 0]])
+    ax = display.draw_sphere_paths([path], labels=["p"])
+    x, y, z = ax.lines[0].get_data_3d()
+    # each point divided by its length: round-off only
+    assert np.allclose(np.sqrt(x**2 + y**2 + z**2), np.ones(3), atol=1e-12)
+    assert np.allclose([x[1], y[1]], [math.sqrt(0.5), math.sqrt(0.5)], atol=1e-12)
 
 
 def test_draw_iterates_fades_in_and_checks_its_rows():

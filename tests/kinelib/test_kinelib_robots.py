@@ -1,8 +1,8 @@
-"""kinelib.robots against reference/robots.md: Cozmo's checked poses, Calliope's DH table, planar arms.
+"""kinelib.robots against reference/robots.md: Cozmo's checked poses, both robots' tables, planar arms.
 
-Calliope's table is copied here as a literal (degrees, in the .kin file's
-column order θ, d, α, r) and composed by this file's own numpy helper, so the
-model is checked against the reference, not against itself.
+The tables are read from reference/robots.md itself (robots_reference.py, next to this file) and
+Calliope's is composed by this file's own numpy helper, so the model and its published constants
+(robots.CALLIOPE_TABLE, robots.COZMO_TABLE) are checked against the reference, not against themselves.
 """
 
 import math
@@ -12,6 +12,7 @@ import pytest
 
 import kinelib as K
 from kinelib import robots
+from robots_reference import reference_table
 
 SEED = 777
 PI = math.pi
@@ -133,70 +134,79 @@ def test_cozmo_camera_over_head_range():
     assert close(T[:, :3, 2], np.stack([np.cos(q), 0 * q, np.sin(q)], 1))
 
 
+# ------------------------------------------------------------- the published tables
+def same_rows(kinelib_row, ref, limits_tol):
+    """A row of kinelib's table against the reference's: parent, DH numbers and limits."""
+    assert kinelib_row.parent == ref.parent, ref.name
+    # degrees -> radians once on each side (the same math.radians): round-off only, far under 1e-12
+    assert (kinelib_row.theta, kinelib_row.d, kinelib_row.alpha, kinelib_row.r, kinelib_row.q_offset) == \
+        pytest.approx((ref.theta, ref.d, ref.alpha, ref.r, ref.q_offset), abs=1e-12), ref.name
+    if kinelib_row.follows is None and ref.limits is not None:
+        assert kinelib_row.limits == pytest.approx(ref.limits, abs=limits_tol), ref.name
+
+
+def test_calliope_table_is_the_references():
+    ref = reference_table("Calliope5KP")
+    assert list(robots.CALLIOPE_TABLE) == list(ref)
+    for name, row in robots.CALLIOPE_TABLE.items():
+        assert row.name == name and row.kind == ref[name].kind
+        same_rows(row, ref[name], 1e-12)
+        assert (row.limits is None) == (ref[name].limits is None), name
+
+
+def test_cozmo_table_is_the_references():
+    ref = reference_table("Cozmo")
+    assert list(robots.COZMO_TABLE) == list(ref)
+    for name, row in robots.COZMO_TABLE.items():
+        # the reference's "planar pose (x, y, θ) from localisation" is kinelib's world joint
+        assert row.name == name and row.kind == {"planar": "world"}.get(ref[name].kind, ref[name].kind)
+        same_rows(row, ref[name], 1e-5)  # the shoulder's limits are printed to 5 decimals there
+    assert robots.COZMO_TABLE["lift_attach"].follows == "shoulder"
+
+
+def test_the_tables_are_read_only_and_build_the_trees():
+    with pytest.raises(TypeError):
+        robots.CALLIOPE_TABLE["ARM:elbow"] = robots.CALLIOPE_TABLE["ARM:wrist"]
+    with pytest.raises(AttributeError):
+        robots.CALLIOPE_TABLE["ARM:elbow"].r = 100.0
+    for table, tree in ((robots.CALLIOPE_TABLE, robots.calliope()), (robots.COZMO_TABLE, robots.cozmo())):
+        assert tree.frames == list(table) and all(tree[name] == row for name, row in table.items())
+
+
 # ------------------------------------------------------------- Calliope
-# reference/robots.md table, verbatim: name, parent, kind, θ°, d, α°, r, qOffset°, (min°, max°) or None
-CALLIOPE = [
-    ("axle", "BaseFrame", "fixed", 0, 30, -90, 0, 0, None),
-    ("WHEEL:L", "axle", "revolute", 0, 130.5, 0, 0, 0, "wheel"),
-    ("WHEEL:R", "axle", "revolute", 0, -130.5, 0, 0, 0, "wheel"),
-    ("NECK:pan", "BaseFrame", "revolute", 0, 618.774, 0, 32.685, 0, (-150, 150)),
-    ("NECK:tilt", "NECK:pan", "revolute", 0, 62, 90, 0, 0, (-150, 150)),
-    ("camera_mount", "NECK:tilt", "fixed", 90, 0, 90, 52.311, 0, None),
-    ("CameraFrame", "camera_mount", "fixed", 90, 27.569, 0, 0, 0, None),
-    ("ARM:base", "BaseFrame", "revolute", -45.613, 134.345, 0, 139.95, 50.613, (-150, 75)),
-    ("ARM:shoulder", "ARM:base", "revolute", 0, 0, 90, 102.327, 0, (-57, 150)),
-    ("ARM:elbow", "ARM:shoulder", "revolute", 0, 0, 0, 146.45, 0, (-150, 150)),
-    ("ARM:wrist", "ARM:elbow", "revolute", 0, 0, 0, 122.19, 0, (-124, 135)),
-    ("ARM:wristrot", "ARM:wrist", "revolute", -90, 1.376, -90, 22.5, 0, (-150, 150)),
-    ("GripperFrame", "ARM:wristrot", "fixed", 0, 175, 0, 0, 0, None),
-    ("ARM:gripperLeft", "ARM:wristrot", "revolute", 180, 126.44, 90, 17.25, 0, (-150, 150)),
-    ("LeftFingerFrame", "ARM:gripperLeft", "fixed", 80, -15, 0, 85, 0, None),
-    ("ARM:gripperRight", "ARM:wristrot", "revolute", 0, 126.44, -90, 17.25, 0, (-150, 150)),
-    ("RightFingerFrame", "ARM:gripperRight", "fixed", -80, 15, 0, 85, 0, None),
-]
-ROWS = {row[0]: row for row in CALLIOPE}
-D = math.radians
+# reference/robots.md's Calliope5KP table, read from the document (mm, radians)
+ROWS = reference_table("Calliope5KP")
+CALLIOPE = [row for row in ROWS.values() if row.parent is not None]
 
 
 def calliope_in_base(frame, q):
-    """Frame -> BaseFrame by composing the literal table: RotZ(θ)·TransZ(d)·TransX(r)·RotX(α)·RotZ(q+qOffset)."""
+    """Frame -> BaseFrame, composing the reference's rows: RotZ(θ)·TransZ(d)·TransX(r)·RotX(α)·RotZ(q+qOffset)."""
     T = np.eye(4)
     while frame != "BaseFrame":
-        name, parent, kind, theta, d, alpha, r, q_off, _ = ROWS[frame]
-        link = Rz(D(theta)) @ Tz(d) @ Tx(r) @ Rx(D(alpha))
-        if kind == "revolute":
-            link = link @ Rz(q.get(name, 0.0) + D(q_off))
+        row = ROWS[frame]
+        link = Rz(row.theta) @ Tz(row.d) @ Tx(row.r) @ Rx(row.alpha)
+        if row.kind == "revolute":
+            link = link @ Rz(q.get(frame, 0.0) + row.q_offset)
         T = link @ T
-        frame = parent
+        frame = row.parent
     return T
 
 
 def calliope_random_q(rng):
-    q = {}
-    for name, *_, lim in CALLIOPE:
-        if lim == "wheel":
-            q[name] = rng.uniform(-100, 100)
-        elif lim is not None:
-            q[name] = rng.uniform(D(lim[0]), D(lim[1]))
-    return q
+    return {row.name: rng.uniform(*row.limits) for row in CALLIOPE if row.limits is not None}
 
 
 def test_calliope_frames_and_limits_match_table():
     t = robots.calliope()
     assert t.root == "BaseFrame"
-    assert set(t.frames) == {"BaseFrame"} | set(ROWS)
-    for name, parent, kind, theta, d, alpha, r, q_off, lim in CALLIOPE:
-        j = t[name]
-        assert (j.parent, j.kind) == (parent, kind), name
-        assert (j.theta, j.d, j.alpha, j.r, j.q_offset) == pytest.approx((D(theta), d, D(alpha), r, D(q_off)),
-                                                                          abs=1e-12), name
-        if lim == "wheel":
-            assert j.limits == (-100, 100)
-        elif lim is not None:
-            assert j.limits == pytest.approx((D(lim[0]), D(lim[1])), abs=1e-12), name
-        else:
-            assert j.limits is None
-    assert sorted(t.joints) == sorted(n for n, _, k, *_ in CALLIOPE if k == "revolute")
+    assert set(t.frames) == set(ROWS)
+    for row in CALLIOPE:
+        j = t[row.name]
+        assert j.kind == row.kind, row.name
+        same_rows(j, row, 1e-12)
+        assert (j.limits is None) == (row.limits is None), row.name
+    assert t["WHEEL:L"].continuous and t["WHEEL:L"].limits == (-100, 100)  # the .kin's numbers, not angles
+    assert sorted(t.joints) == sorted(row.name for row in CALLIOPE if row.kind == "revolute")
 
 
 CALLIOPE_FRAMES = ["GripperFrame", "CameraFrame", "LeftFingerFrame", "RightFingerFrame",
@@ -228,12 +238,13 @@ def test_calliope_frame_to_frame_against_literal_table():
 
 
 def test_calliope_home_pose_numbers():
-    # at q = 0: ARM:base turns by θ + qOffset = 5° about z and sits 139.95 along its x, 134.345 up
+    # at q = 0: ARM:base sits r along the x axis its θ turns to, d up; NECK:pan r along x, d up, and
+    # NECK:tilt another d above it (its θ is 0)
     t = robots.calliope()
-    p = t.position("ARM:base")
-    assert close(p, [139.95 * math.cos(D(-45.613)), 139.95 * math.sin(D(-45.613)), 134.345])
-    assert close(t.position("NECK:pan"), [32.685, 0, 618.774])
-    assert close(t.position("NECK:tilt"), [32.685, 0, 680.774])
+    base, pan, tilt = ROWS["ARM:base"], ROWS["NECK:pan"], ROWS["NECK:tilt"]
+    assert close(t.position("ARM:base"), [base.r * math.cos(base.theta), base.r * math.sin(base.theta), base.d])
+    assert close(t.position("NECK:pan"), [pan.r, 0, pan.d])
+    assert close(t.position("NECK:tilt"), [pan.r, 0, pan.d + tilt.d])
 
 
 # ------------------------------------------------------------ planar arms

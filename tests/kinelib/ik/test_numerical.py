@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from kinelib import ik
+from kinelib import KinematicTree, ik
 from kinelib.robots import calliope, cozmo, planar_arm
 
 ARM = ["ARM:base", "ARM:shoulder", "ARM:elbow", "ARM:wrist", "ARM:wristrot"]
@@ -49,6 +49,37 @@ def test_jacobian_matches_finite_differences(which):
         assert np.allclose(J[:, 3:, i], omega, atol=1e-5)
     single = ik.jacobian(tree, frame, {j: float(v[0]) for j, v in q.items()})
     assert single.shape == (6, len(joints)) and np.allclose(single, J[0])
+
+
+def slide_turn():
+    """base -> S (slides along z) -> J (turns, tilted) -> tip: a prismatic joint on the path."""
+    t = KinematicTree("slide-turn")
+    t.add_frame("base")
+    t.add_frame("S", "base", "prismatic", r=20, limits=(0.0, 50.0))
+    t.add_frame("J", "S", "revolute", d=10, alpha=math.pi / 3, limits=(-2.0, 2.0))
+    t.add_frame("tip", "J", r=30)
+    return t
+
+
+@pytest.mark.parametrize("which", ["calliope", "calliope, shoulder held", "cozmo lift (a follower)", "slide-turn"])
+def test_one_configuration_jacobian_is_the_batch_ones(which):
+    """ik.jacobian of numbers (the solver's one-configuration path) against the same q as a batch of one."""
+    tree, frame, joints, held = {
+        "calliope": (calliope(), "GripperFrame", None, {}),
+        "calliope, shoulder held": (calliope(), "GripperFrame", ["ARM:base", "ARM:elbow", "ARM:wrist"],
+                                    {"ARM:shoulder": 0.7, "NECK:pan": 0.2}),
+        "cozmo lift (a follower)": (cozmo(), "lift_attach", None, {"head": 0.3}),
+        "slide-turn": (slide_turn(), "tip", None, {}),
+    }[which]
+    names = joints or ik.chain_joints(tree, frame)
+    rng = np.random.default_rng(8)
+    for _ in range(10):
+        q = {**held, **{j: float(rng.uniform(*tree[j].limits)) for j in names}}
+        one = ik.jacobian(tree, frame, q, joints=joints)
+        batch = ik.jacobian(tree, frame, {j: np.array([v]) for j, v in q.items()}, joints=joints)
+        assert one.shape == (6, len(names)) and batch.shape == (1, 6, len(names))
+        # the same products in another order: round-off of ~1e-13 on entries of at most ~1e3 mm
+        assert np.allclose(one, batch[0], atol=1e-9, rtol=0)
 
 
 def test_calliope_position_batch(robot):

@@ -1,5 +1,5 @@
-"""One target per solve() call: the rule written out for one configuration (numerical._run_one) against
-the batch rule, forward kinematics and finite differences; the caches that make a call cheap."""
+"""One target per solve() call: the one-configuration path (numerical._run_one, the step rule run on
+numbers) against the batch path, forward kinematics and finite differences; the caches that make a call cheap."""
 
 import inspect
 import math
@@ -102,6 +102,38 @@ def test_one_target_rule_equals_the_batch_rule(robot, method, patience):
             assert np.allclose(b.q, a.q, atol=1e-9) and np.array_equal(b.iters, a.iters)
         else:  # stalled against the limits: when the last round-off-sized moves stop differs by a few steps
             assert np.allclose(b.q, a.q, atol=1e-6)
+
+
+def test_a_change_to_the_damping_rule_reaches_both_paths(robot, monkeypatch):
+    """The step rule is written once (numerical._advance): both paths step through it, and a changed
+    damping rule (λ's growth and shrink factors) changes them alike."""
+    rng = np.random.default_rng(18)
+    reachable = robot.position("GripperFrame", random_q(robot, ARM, 12, rng))
+    # out of reach, an attempt ends when λ has grown past its cap: how many steps that takes is GROW's doing
+    targets = np.vstack([reachable, [[0.0, 0.0, -900.0]]])
+    problem, starts = problem_and_starts(robot, "GripperFrame", targets)
+    settings = numerical._Settings("lm", 100, 1e-6, 1e-6, None)
+    steps = []
+    advance = numerical._advance
+
+    def counted(evaluate, live, *rest):
+        steps.append("one" if live.rows is None else "batch")
+        return advance(evaluate, live, *rest)
+
+    def both(i):
+        one = problem.subset([i])
+        return (numerical._run(one, starts[i:i + 1], settings), numerical._run_one(one, starts[i:i + 1], settings))
+
+    monkeypatch.setattr(numerical, "_advance", counted)
+    default = both(len(reachable))
+    assert set(steps) == {"one", "batch"}
+    monkeypatch.setattr(numerical, "GROW", 2.0)
+    monkeypatch.setattr(numerical, "SHRINK", 0.7)
+    for i in range(len(reachable)):  # still one rule: the same end, step for step (1e-9 rad: round-off only)
+        a, b = both(i)
+        assert a.pos[0] <= 1e-6 and np.allclose(b.q, a.q, atol=1e-9) and np.array_equal(b.iters, a.iters)
+    changed = both(len(reachable))
+    assert all(c.iters[0] != d.iters[0] for c, d in zip(changed, default))  # both paths took the new rule
 
 
 @pytest.mark.parametrize("which", CASES)
@@ -209,7 +241,7 @@ def test_solve3_against_numpy_and_its_refusals():
     assert np.allclose(numerical._solve3(small, np.ones(3)), [1.0, 1.0, 1e14])
     # then the step falls back to numpy's solvers: the undamped step at a singular J is still finite
     J = np.array([[1.0, 1.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]])
-    dq = numerical._damped_step_one(J, np.array([1.0, 0.0, 0.0]), 0.0)
+    dq = numerical._damped_step(J, np.array([1.0, 0.0, 0.0]), 0.0)
     assert np.all(np.isfinite(dq)) and np.allclose(J @ dq, [1.0, 0.0, 0.0])
 
 
