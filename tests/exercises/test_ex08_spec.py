@@ -21,7 +21,7 @@ sys.path.insert(0, str(ROOT))
 
 from autograder import specs  # noqa: E402
 from autograder.selfcheck import grade_in_process  # noqa: E402
-from autograder.specs import ex08  # noqa: E402
+from autograder.specs.ex08 import answers, public  # noqa: E402
 from autograder.child.wire import Value  # noqa: E402
 
 SPEC = specs.load("ex08")
@@ -102,24 +102,24 @@ def test_either_sign_at_exactly_180_degrees_passes():
     a = np.array([1.0, 2.0, 2.0]) / 3
     R = 2 * np.outer(a, a) - np.eye(3)
     for w in (math.pi * a, -math.pi * a):
-        assert ex08.judge_rotation_vector((R,), None, value(w)).ok
-        assert ex08.judge_orientation_error((R, np.eye(3)), None, value(w)).ok
+        assert public.judge_rotation_vector((R,), None, value(w)).ok
+        assert public.judge_orientation_error((R, np.eye(3)), None, value(w)).ok
     # the same turn written as ω + 2π·a is not wrapped
-    out = ex08.judge_rotation_vector((np.eye(3),), None, value(2 * math.pi * a))
+    out = public.judge_rotation_vector((np.eye(3),), None, value(2 * math.pi * a))
     assert not out.ok and "wrap" in out.detail
 
 
 def test_any_split_at_gimbal_lock_passes_and_pitch_must_be_in_range():
-    R = ex08._gimbal_lock(0.7, 1.0, 0.2)               # only roll − yaw = 0.5 is defined
+    R = answers._gimbal_lock(0.7, 1.0, 0.2)            # only roll − yaw = 0.5 is defined
     for roll, yaw in [(0.5, 0.0), (0.7, 0.2), (0.0, -0.5), (1.0 + 2 * math.pi, 0.5)]:
-        assert ex08.judge_rpy((R,), None, value([roll, math.pi / 2, yaw])).ok
-    assert not ex08.judge_rpy((R,), None, value([0.0, math.pi / 2, 0.0])).ok
+        assert public.judge_rpy((R,), None, value([roll, math.pi / 2, yaw])).ok
+    assert not public.judge_rpy((R,), None, value([0.0, math.pi / 2, 0.0])).ok
     # the same matrix from pitch π − p with roll and yaw turned by π: pitch out of range
-    Q = ex08._rz(0.3) @ np.array([[math.cos(0.4), 0, math.sin(0.4)], [0, 1, 0], [-math.sin(0.4), 0, math.cos(0.4)]]) \
-        @ ex08._rx(0.2)
-    assert ex08.judge_rpy((Q,), None, value([0.2, 0.4, 0.3])).ok
+    Ry = np.array([[math.cos(0.4), 0, math.sin(0.4)], [0, 1, 0], [-math.sin(0.4), 0, math.cos(0.4)]])
+    Q = answers._rz(0.3) @ Ry @ answers._rx(0.2)
+    assert public.judge_rpy((Q,), None, value([0.2, 0.4, 0.3])).ok
     other = [0.2 + math.pi, math.pi - 0.4, 0.3 + math.pi]
-    out = ex08.judge_rpy((Q,), None, value(other))
+    out = public.judge_rpy((Q,), None, value(other))
     assert not out.ok and "outside" in out.detail
 
 
@@ -128,9 +128,9 @@ def test_slerp_accepts_q_or_minus_q_and_the_public_halfway_case_is_right():
     expected = SPEC.function("quaternion_slerp").expected_value(((1.0, 0, 0, 0), (h, 0, 0, h), 0.5))
     by_hand = [math.cos(math.pi / 8), 0, 0, math.sin(math.pi / 8)]       # half of 90° about z
     assert np.allclose(expected, by_hand)
-    assert ex08.judge_quaternion(None, expected, value(by_hand)).ok
-    assert ex08.judge_quaternion(None, expected, value(-np.array(by_hand))).ok
-    assert not ex08.judge_quaternion(None, expected, value([1.0, 0, 0, 0])).ok
+    assert public.judge_quaternion(None, expected, value(by_hand)).ok
+    assert public.judge_quaternion(None, expected, value(-np.array(by_hand))).ok
+    assert not public.judge_quaternion(None, expected, value([1.0, 0, 0, 0])).ok
 
 
 def test_matrix_from_quaternion_public_cases_by_hand():
