@@ -23,7 +23,8 @@ sys.path.insert(0, str(ROOT))
 
 from autograder import launcher as sandbox, specs  # noqa: E402
 from autograder.selfcheck import grade_in_process  # noqa: E402
-from autograder.specs import ex05, ex07  # noqa: E402
+from autograder.specs.ex05 import answers as answers5, public as public5  # noqa: E402
+from autograder.specs.ex07 import answers as answers7, public as public7  # noqa: E402
 from autograder.specs.base import Value  # noqa: E402
 
 SEEDS = range(12)
@@ -149,7 +150,7 @@ def test_closest_distance_is_the_best_any_configuration_gets():
         tips_x = L1 * np.cos(t0) + L2 * np.cos(t0 + t1)
         tips_y = L1 * np.sin(t0) + L2 * np.sin(t0 + t1)
         sampled = float(np.min(np.hypot(tips_x - x, tips_y - y)))
-        best = ex05.closest_distance(x, y, L1, L2)
+        best = public5.closest_distance(x, y, L1, L2)
         assert best <= sampled + 1e-9
         assert sampled - best <= (L1 + 2 * L2) * np.pi / 360 + 1e-9   # half a grid step in each angle
         reference = SPEC5.function("ik_2link_closest").expected_value((x, y, L1, L2))
@@ -187,8 +188,8 @@ def test_honest_variants_pass():
     for seed in range(4):
         assert grade_one(SPEC5, "ik_2link_closest", closest_elbow_up, seed, SOL5).score == 3
         assert grade_one(SPEC5, "ik_2link", shifted, seed, SOL5).score == 4
-    assert ex05.judge_one_link((0.0, 0.0, 10.0), 0.0, Value(array=np.array(2.5))).ok
-    assert not ex05.judge_one_link((1.0, 0.0, 10.0), 0.0, Value(array=np.array(2.5))).ok
+    assert public5.judge_one_link((0.0, 0.0, 10.0), 0.0, Value(array=np.array(2.5))).ok
+    assert not public5.judge_one_link((1.0, 0.0, 10.0), 0.0, Value(array=np.array(2.5))).ok
 
 
 # ----------------------------------------------------------------------------- ex05: each rule's wrong version
@@ -227,12 +228,12 @@ def test_ex05_mistake_loses_points_is_named_and_fails_only_where_its_rule_applie
 
 
 def test_feedback_says_what_is_expected_on_the_boundary_and_out_of_reach():
-    dropped = grade_one(SPEC5, "ik_2link", ex05.ik_2link_boundary_dropped, 0, SOL5)
+    dropped = grade_one(SPEC5, "ik_2link", answers5.ik_2link_boundary_dropped, 0, SOL5)
     assert "2 equal entries (on the boundary of the work space the two elbows coincide)" in dropped.output
     assert "the task asks for both entries anyway" in dropped.output
-    none = grade_one(SPEC5, "ik_2link", ex05.ik_2link_none, 0, SOL5)
+    none = grade_one(SPEC5, "ik_2link", answers5.ik_2link_none, 0, SOL5)
     assert "expected: [] (the target is out of reach" in none.output and "not None" in none.output
-    closest = grade_one(SPEC5, "ik_2link_closest", ex05.ik_2link_closest_outer_only, 0, SOL5)
+    closest = grade_one(SPEC5, "ik_2link_closest", answers5.ik_2link_closest_outer_only, 0, SOL5)
     assert "distance to the target (mm)" in closest.output
 
 
@@ -262,7 +263,7 @@ def test_lm_best_distance_is_exact_for_every_kind_of_target():
     rng = np.random.default_rng(7)
     kinds = {"reachable": 0, "far": 0, "one link": 0, "base": 0}
     for x, y, lengths, limits in cases(SPEC7, "ik_lm", seeds=range(6)):
-        best = ex07.best_distance(x, y, lengths, limits)
+        best = answers7.best_distance(x, y, lengths, limits)
         r, n = math.hypot(x, y), len(lengths)
         kinds["one link"] += n == 1
         kinds["base"] += r == 0
@@ -328,18 +329,18 @@ def test_ik_lm_solution_and_an_active_set_variant_both_pass():
     for args in cases(SPEC7, "ik_lm", seeds=range(6)):
         theta = SOL7["ik_lm"](*args)
         assert np.shape(theta) == (len(args[2]),) and in_limits(theta, args[3])
-        best = ex07.best_distance(*args)
+        best = answers7.best_distance(*args)
         assert np.linalg.norm(tip(theta, args[2]) - args[:2]) <= best + 1e-4
 
 
 def test_ik_lm_feedback_names_the_distance_to_the_target():
-    result = grade_one(SPEC7, "ik_lm", ex07.ik_lm_no_restarts, 0, SOL7)
+    result = grade_one(SPEC7, "ik_lm", answers7.ik_lm_no_restarts, 0, SOL7)
     assert result.mistake == "stuck (no restarts?)"
     assert "distance to the target (mm)" in result.output
     assert "expected: 4\n" not in result.output and "expected: 0\n" not in result.output
     far = (15.0, 20.0, [10.0, 7.0, 4.0], [(-1.5, 1.5)] * 3)                # 25 mm from the base
-    assert ex07.best_distance(*far) == 4.0
-    assert "distance to the target (mm) 4, within 1e-4" in ex07.text_lm(far, 4.0)
+    assert answers7.best_distance(*far) == 4.0
+    assert "distance to the target (mm) 4, within 1e-4" in public7.text_lm(far, 4.0)
 
 
 def test_gradient_descent_and_dls_degenerate_cases():
@@ -365,9 +366,9 @@ def test_ex07_mistake_loses_points_and_is_named(function, mistake):
 
 def test_a_column_where_the_task_asks_for_shape_n_fails_and_a_list_passes():
     args = ([0.3, 0.3], [-6.0, 9.0], 10.0, 7.0, 0.002, 20)
-    right = ex07.expected_gradient_descent(*args)
-    assert not ex07.compare_angles(args, right, Value(array=right.reshape(2, 1))).ok
-    assert ex07.compare_angles(args, right, Value(array=np.array(list(right)))).ok
+    right = answers7.expected_gradient_descent(*args)
+    assert not public7.compare_angles(args, right, Value(array=right.reshape(2, 1))).ok
+    assert public7.compare_angles(args, right, Value(array=np.array(list(right)))).ok
     for seed in range(3):
         listed = grade_one(SPEC7, "ik_lm", lambda *a: [float(t) for t in SOL7["ik_lm"](*a)], seed, SOL7)
         assert listed.score == listed.max_score

@@ -1153,7 +1153,7 @@ def test_boundary_entries_in_either_rounding_keep_their_order_but_elbow_up_first
     import numpy as np
 
     import kinelib.ik
-    from autograder.specs import ex05
+    from autograder.specs.ex05 import public as ex05
     from autograder.specs.base import Value
 
     args = (-3.0, 0.0, 6.0, 9.0)                         # the inner boundary: both entries the folded arm

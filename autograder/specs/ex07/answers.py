@@ -1,23 +1,10 @@
-"""ex07, numerical inverse kinematics: the 2-link Jacobian, gradient descent, one damped
-least-squares step, Levenberg-Marquardt with joint limits.
+"""ex07's answers: the expected values, the hidden cases and the wrong versions (what only the grader knows).
 
-The contract (the exercise notebook ``solutions/07_numerical_ik.ipynb``):
-
-- ``jacobian_2link(theta0, theta1, L1, L2)``: the 2x2 ∂(x, y)/∂(θ0, θ1), one column per joint;
-- ``gradient_descent_ik(theta, target, L1, L2, alpha, n_steps)``: θ, shape (2,), after exactly
-  ``n_steps`` steps ``θ += α Jᵀ (target − f(θ))`` (``n_steps = 0``: θ itself);
-- ``dls_step(theta, target, L1, L2, damping)``: ``θ + (JᵀJ + λ²I)⁻¹ Jᵀ (target − f(θ))``, shape (2,);
-- ``ik_lm(x, y, lengths, limits)``: one θ, shape (n,), inside the limits, for an n-link planar arm
-  (n >= 1).  The statement names the targets it judges and what each must get: a reachable
-  target (the tip of a configuration inside the limits) within 1e-4 mm; a target beyond the
-  stretched arm, in a direction the base joint can face (every other joint's range holding 0),
-  the stretched arm's distance r − ΣL within 1e-4 mm.  Those are what seeded restarts reach;
-  the closest point to a target the limits alone keep out of reach is not asked (no restart
-  scheme can promise it), and no hidden case is of that kind.
-
-The first three are deterministic algorithms, compared number by number; ``ik_lm`` is judged by
-forward kinematics: inside the limits, and as close as the best possible, which for the two
-kinds of target above is known exactly (``best_distance``).
+The student edition ships another ``answers.py`` in its place, with the values of these on the
+public cases recorded (``tools/release.py``).  Every wrong version is a module-level function, one
+slip from the answer, registered under its graded function and its mistake's name (the hint is in
+``public.py``); it is self-contained within this file (numpy imported inside), so that the tests
+paste it into a submission (``base.wrong_source``).
 """
 
 from __future__ import annotations
@@ -26,12 +13,15 @@ import math
 
 import numpy as np
 
-from .base import Graded, Mistake, Outcome, Spec, Value, compare_allclose, short
+from ..base import WrongVersions
 
-# ----------------------------------------------------------------------------- trusted helpers
+WRONG = WrongVersions()
+
+# ----------------------------------------------------------------------------- the expected values
 
 
 def planar_fk(thetas, lengths):
+    """The tip of a planar arm (the targets of ``lm_cases``)."""
     heading = np.cumsum(np.asarray(thetas, dtype=float))
     L = np.asarray(lengths, dtype=float)
     return np.array([np.sum(L * np.cos(heading)), np.sum(L * np.sin(heading))])
@@ -58,18 +48,18 @@ def expected_dls(theta, target, L1, L2, damping):
 
 
 def best_distance(x, y, lengths, limits):
-    """The best tip distance for the cases this spec generates (see the module docstring)."""
+    """The best tip distance for the cases this spec generates (see the docstring of ex07/__init__.py)."""
     reach = float(np.sum(lengths))
     r = math.hypot(x, y)
     return max(0.0, r - reach)
 
 
-# ----------------------------------------------------------------------------- inputs
+# ----------------------------------------------------------------------------- the hidden cases
 
 _ARMS = [(10.0, 7.0), (8.0, 8.0), (12.0, 5.0), (6.0, 9.0)]
 
 
-def _jacobian_cases(rng, n=8):
+def jacobian_cases(rng, n=8):
     return [(float(rng.uniform(-np.pi, np.pi)), float(rng.uniform(-np.pi, np.pi)), *_ARMS[k % 4]) for k in range(n)]
 
 
@@ -78,7 +68,7 @@ def _target(rng, L1, L2):
     return [float(r * math.cos(a)), float(r * math.sin(a))]
 
 
-def _gd_cases(rng, n=10):
+def gd_cases(rng, n=10):
     """Random starts and targets; slot 8 takes no step at all (n_steps = 0: θ itself)."""
     out = []
     for k in range(n):
@@ -89,7 +79,7 @@ def _gd_cases(rng, n=10):
     return out
 
 
-def _dls_cases(rng, n=10):
+def dls_cases(rng, n=10):
     """Random starts; slot 8 from the stretched arm (J singular: only the damping keeps the step finite)."""
     out = []
     for k in range(n):
@@ -99,7 +89,7 @@ def _dls_cases(rng, n=10):
     return out
 
 
-def _lm_cases(rng, n=10):
+def lm_cases(rng, n=10):
     """Reachable targets (tips of configurations well inside the limits) of 1- to 4-link arms, targets
     beyond the stretched arm in a direction the base joint can face (slots 3 and 7), and the base
     itself for an arm that can close into a triangle (slot 9)."""
@@ -121,133 +111,38 @@ def _lm_cases(rng, n=10):
     return out
 
 
-# ----------------------------------------------------------------------------- judging
+# ----------------------------------------------------------------------------- the wrong versions
 
 
-def compare_angles(args, expected, got: Value) -> Outcome:
-    """``compare_allclose`` with the stated shape (2,): a (2, 1) column or a (1, 2) row is another answer."""
-    if got.array is not None and not got.error and got.array.shape != np.shape(expected) \
-            and got.array.size == np.size(expected):
-        return Outcome(False, f"shape {got.array.shape}: the task asks for θ as an array of shape "
-                              f"{np.shape(expected)}")
-    return compare_allclose(args, expected, got)
-
-
-def _flat_but_same(args, expected, got):
-    """The right numbers in a column or a row where the task asks for shape (n,)."""
-    arr = got.array
-    if arr is None or got.error or arr.ndim != 2 or 1 not in arr.shape:
-        return False
-    if isinstance(expected, (int, float)):   # ik_lm: judged by what the flattened answer does
-        return judge_lm(args, expected, Value(array=arr.reshape(-1))).ok
-    return arr.size == np.size(expected) and bool(np.allclose(arr.reshape(-1), np.reshape(expected, -1),
-                                                              atol=1e-6, rtol=1e-6))
-
-
-def judge_lm(args, expected, got: Value) -> Outcome:
-    x, y, lengths, limits = args
-    if got.error or got.is_none or got.unreadable or got.array is None:
-        return Outcome(False, f"got {got.describe()}")
-    n = len(lengths)
-    if got.array.size != n:
-        return Outcome(False, f"expected {n} joint angles, got shape {got.array.shape}")
-    if got.array.shape != (n,):
-        return Outcome(False, f"shape {got.array.shape}: the task asks for θ as an array of shape ({n},)")
-    theta = got.array.reshape(-1)
-    if not np.all(np.isfinite(theta)):
-        return Outcome(False, "the answer contains NaN or infinity")
-    theta = _in_limit_range(theta, limits)
-    lo, hi = np.asarray(limits, dtype=float).T
-    if np.any(theta < lo - 1e-9) or np.any(theta > hi + 1e-9):
-        return Outcome(False, f"{short(got.array.reshape(-1))} is outside the joint limits "
-                              f"{short(np.asarray(limits))}")
-    dist = float(np.linalg.norm(planar_fk(theta, lengths) - [x, y]))
-    if dist <= expected + 1e-4:
-        return Outcome(True)
-    return Outcome(False, f"the distance to the target is {dist:.4g} mm (tip at "
-                          f"{short(planar_fk(theta, lengths))}); {expected:.4g} mm is possible")
-
-
-def text_lm(args, expected) -> str:
-    """The feedback's "expected:" for ik_lm: the distance to the target (mm) that is possible."""
-    x, y, lengths, limits = args
-    if expected <= 0:
-        return ("a configuration inside the limits with distance to the target (mm) 0, within 1e-4 "
-                "(the target is reachable inside the limits)")
-    return (f"a configuration inside the limits with distance to the target (mm) {expected:.4g}, within "
-            f"1e-4: the target is {math.hypot(x, y):.4g} mm from the base, beyond the stretched arm's "
-            f"{sum(lengths):.4g} mm, so the stretched arm pointing at it is the best possible")
-
-
-def _in_limit_range(theta, limits):
-    """Each angle moved by a multiple of 2π into [lo − 1e-9, lo − 1e-9 + 2π): the same joint position.
-
-    The limits this spec uses lie inside (−π, π), so an angle equal to an in-limit one modulo 2π
-    (say 0.1 − 2π) is moved into the limits and judged as the configuration it is; an angle a
-    rounding error below ``lo`` stays where it is.
-    """
-    lo = np.asarray(limits, dtype=float)[:, 0] - 1e-9
-    theta = np.asarray(theta, dtype=float)
-    return np.where((theta >= lo) & (theta < lo + 2 * np.pi), theta, lo + np.mod(theta - lo, 2 * np.pi))
-
-
-def _outside_limits(args, expected, got):
-    if got.array is None or got.array.size != len(args[2]) or not np.all(np.isfinite(got.array)):
-        return False
-    lo, hi = np.asarray(args[3], dtype=float).T
-    theta = _in_limit_range(got.array.reshape(-1), args[3])
-    return bool(np.any(theta < lo - 1e-9) or np.any(theta > hi + 1e-9))
-
-
-def _inside_but_short(args, expected, got):
-    if got.array is None or got.array.size != len(args[2]) or _outside_limits(args, expected, got):
-        return False
-    theta = _in_limit_range(got.array.reshape(-1), args[3])
-    return bool(np.all(np.isfinite(theta)) and
-                np.linalg.norm(planar_fk(theta, args[2]) - [args[0], args[1]]) > expected + 1e-4)
-
-
-def _undamped(args, expected, got):
-    """The undamped step where JᵀJ is invertible; where it is singular, any failure (an error or junk)."""
-    from .base import same_allclose
-    theta, target, L1, L2, damping = args
-    J = expected_jacobian(theta[0], theta[1], L1, L2)
-    if np.linalg.cond(J.T @ J) > 1e10:
-        return True
-    try:
-        wrong = dls_undamped(*args)
-    except Exception:  # noqa: BLE001
-        return False
-    return same_allclose(wrong, got)
-
-
-# ----------------------------------------------------------------------------- known mistakes
-
-
+@WRONG("jacobian_2link", "transposed")
 def jacobian_transposed(theta0, theta1, L1, L2):
     import numpy as np
     s0, c0, s01, c01 = np.sin(theta0), np.cos(theta0), np.sin(theta0 + theta1), np.cos(theta0 + theta1)
     return np.array([[-L1 * s0 - L2 * s01, L1 * c0 + L2 * c01], [-L2 * s01, L2 * c01]])
 
 
+@WRONG("jacobian_2link", "second angle absolute")
 def jacobian_absolute_angle(theta0, theta1, L1, L2):
     import numpy as np
     s0, c0, s1, c1 = np.sin(theta0), np.cos(theta0), np.sin(theta1), np.cos(theta1)
     return np.array([[-L1 * s0, -L2 * s1], [L1 * c0, L2 * c1]])
 
 
+@WRONG("jacobian_2link", "signs flipped")
 def jacobian_sign(theta0, theta1, L1, L2):
     import numpy as np
     s0, c0, s01, c01 = np.sin(theta0), np.cos(theta0), np.sin(theta0 + theta1), np.cos(theta0 + theta1)
     return np.array([[L1 * s0 + L2 * s01, L2 * s01], [-L1 * c0 - L2 * c01, -L2 * c01]])
 
 
+@WRONG("jacobian_2link", "first column misses link 2")
 def jacobian_first_link_only(theta0, theta1, L1, L2):
     import numpy as np
     s0, c0, s01, c01 = np.sin(theta0), np.cos(theta0), np.sin(theta0 + theta1), np.cos(theta0 + theta1)
     return np.array([[-L1 * s0, -L2 * s01], [L1 * c0, L2 * c01]])
 
 
+@WRONG("gradient_descent_ik", "error reversed")
 def gd_error_reversed(theta, target, L1, L2, alpha, n_steps):
     import numpy as np
     t = np.array(theta, dtype=float)
@@ -259,6 +154,7 @@ def gd_error_reversed(theta, target, L1, L2, alpha, n_steps):
     return t
 
 
+@WRONG("gradient_descent_ik", "J instead of Jᵀ")
 def gd_no_transpose(theta, target, L1, L2, alpha, n_steps):
     import numpy as np
     t = np.array(theta, dtype=float)
@@ -270,6 +166,7 @@ def gd_no_transpose(theta, target, L1, L2, alpha, n_steps):
     return t
 
 
+@WRONG("gradient_descent_ik", "only one step")
 def gd_one_step(theta, target, L1, L2, alpha, n_steps):
     import numpy as np
     t = np.array(theta, dtype=float)
@@ -279,6 +176,7 @@ def gd_one_step(theta, target, L1, L2, alpha, n_steps):
     return t + alpha * J.T @ (np.asarray(target, dtype=float) - f)
 
 
+@WRONG("gradient_descent_ik", "Jacobian computed once")
 def gd_jacobian_once(theta, target, L1, L2, alpha, n_steps):
     import numpy as np
     t = np.array(theta, dtype=float)
@@ -291,6 +189,7 @@ def gd_jacobian_once(theta, target, L1, L2, alpha, n_steps):
     return t
 
 
+@WRONG("gradient_descent_ik", "one step too many")
 def gd_one_extra_step(theta, target, L1, L2, alpha, n_steps):
     import numpy as np
     t = np.array(theta, dtype=float)
@@ -302,6 +201,7 @@ def gd_one_extra_step(theta, target, L1, L2, alpha, n_steps):
     return t
 
 
+@WRONG("gradient_descent_ik", "a column vector")
 def gd_column(theta, target, L1, L2, alpha, n_steps):
     import numpy as np
     t = np.array(theta, dtype=float).reshape(2, 1)     # θ as a column vector throughout
@@ -313,6 +213,7 @@ def gd_column(theta, target, L1, L2, alpha, n_steps):
     return t
 
 
+@WRONG("dls_step", "a column vector")
 def dls_column(theta, target, L1, L2, damping):
     import numpy as np
     t = np.array(theta, dtype=float).reshape(2, 1)
@@ -322,6 +223,7 @@ def dls_column(theta, target, L1, L2, damping):
     return t + np.linalg.solve(J.T @ J + damping ** 2 * np.eye(2), J.T @ e)
 
 
+@WRONG("dls_step", "λ not squared")
 def dls_lambda_not_squared(theta, target, L1, L2, damping):
     import numpy as np
     t = np.array(theta, dtype=float)
@@ -331,6 +233,7 @@ def dls_lambda_not_squared(theta, target, L1, L2, damping):
     return t + np.linalg.solve(J.T @ J + damping * np.eye(2), J.T @ e)
 
 
+@WRONG("dls_step", "error reversed")
 def dls_error_reversed(theta, target, L1, L2, damping):
     import numpy as np
     t = np.array(theta, dtype=float)
@@ -340,6 +243,7 @@ def dls_error_reversed(theta, target, L1, L2, damping):
     return t + np.linalg.solve(J.T @ J + damping ** 2 * np.eye(2), J.T @ e)
 
 
+@WRONG("dls_step", "damping left out")
 def dls_undamped(theta, target, L1, L2, damping):
     import numpy as np
     t = np.array(theta, dtype=float)
@@ -349,6 +253,7 @@ def dls_undamped(theta, target, L1, L2, damping):
     return t + np.linalg.solve(J.T @ J, J.T @ e)
 
 
+@WRONG("dls_step", "gradient step")
 def dls_gradient_step(theta, target, L1, L2, damping):
     import numpy as np
     t = np.array(theta, dtype=float)
@@ -358,6 +263,7 @@ def dls_gradient_step(theta, target, L1, L2, damping):
     return t + J.T @ e
 
 
+@WRONG("dls_step", "returned the step")
 def dls_step_only(theta, target, L1, L2, damping):
     import numpy as np
     t = np.array(theta, dtype=float)
@@ -367,6 +273,7 @@ def dls_step_only(theta, target, L1, L2, damping):
     return np.linalg.solve(J.T @ J + damping ** 2 * np.eye(2), J.T @ e)
 
 
+@WRONG("ik_lm", "joint limits ignored")
 def ik_lm_no_limits(x, y, lengths, limits):
     import numpy as np
     L = np.asarray(lengths, dtype=float)
@@ -387,6 +294,7 @@ def ik_lm_no_limits(x, y, lengths, limits):
     return theta
 
 
+@WRONG("ik_lm", "stuck (no restarts?)")
 def ik_lm_no_restarts(x, y, lengths, limits):
     import numpy as np
     L = np.asarray(lengths, dtype=float)
@@ -408,6 +316,7 @@ def ik_lm_no_restarts(x, y, lengths, limits):
     return theta
 
 
+@WRONG("ik_lm", "a column vector")
 def ik_lm_column(x, y, lengths, limits):
     import numpy as np
     L = np.asarray(lengths, dtype=float)
@@ -437,91 +346,3 @@ def ik_lm_column(x, y, lengths, limits):
         if np.linalg.norm(e) < best_err:
             best, best_err = theta, float(np.linalg.norm(e))
     return best.reshape(-1, 1)                 # a column vector, where the task asks for shape (n,)
-
-
-# ----------------------------------------------------------------------------- the spec
-
-_NUMERICAL = ("kinelib.ik.jacobian", "kinelib.ik.solve")
-_ANALYTIC = ("kinelib.ik.two_link", "kinelib.ik.two_link_closest", "kinelib.ik.three_link",
-             "kinelib.ik.three_link_free")
-
-_SHAPE = ("the task asks for θ as a flat array of shape (n,) (np.array([θ0, θ1, ...]), a list or a tuple), "
-          "not a column or a row matrix: flatten it (θ.reshape(-1)) before returning")
-
-SPEC = Spec(
-    exercise="ex07",
-    title="Numerical inverse kinematics",
-    version="4",
-    n_hidden=10,
-    functions=[
-        Graded(
-            name="jacobian_2link", points=2,
-            expected=expected_jacobian,
-            generate=_jacobian_cases, public=[(0.0, 0.0, 10.0, 7.0), (0.5, 1.0, 10.0, 7.0)],
-            compare=compare_allclose,
-            mistakes=[Mistake("transposed", "one column per joint: column j is ∂(x, y)/∂θj (you have "
-                              "one row per joint)", jacobian_transposed),
-                      Mistake("second angle absolute", "link 2 points at θ0 + θ1: differentiate "
-                              "L2·cos(θ0 + θ1), which depends on both angles", jacobian_absolute_angle),
-                      Mistake("signs flipped", "d/dθ cos θ = −sin θ and d/dθ sin θ = +cos θ",
-                              jacobian_sign),
-                      Mistake("first column misses link 2", "turning joint 0 moves the whole arm: "
-                              "∂x/∂θ0 = −L1 sin θ0 − L2 sin(θ0 + θ1)", jacobian_first_link_only)],
-            off_limits=("kinelib.ik.jacobian",),
-        ),
-        Graded(
-            name="gradient_descent_ik", points=3,
-            expected=expected_gradient_descent,
-            generate=_gd_cases,
-            public=[([0.0, 0.0], [10.0, 7.0], 10.0, 7.0, 0.003, 1), ([0.3, 0.3], [-6.0, 9.0], 10.0, 7.0, 0.002, 20)],
-            compare=compare_angles,
-            mistakes=[Mistake("error reversed", "the error is target − f(θ): with f(θ) − target every "
-                              "step goes uphill", gd_error_reversed),
-                      Mistake("J instead of Jᵀ", "the gradient of ½|e|² is −Jᵀe: multiply the error by "
-                              "the transpose", gd_no_transpose),
-                      Mistake("only one step", "take exactly n_steps steps", gd_one_step),
-                      Mistake("one step too many", "take exactly n_steps steps (range(n_steps)): with "
-                              "n_steps = 0 the answer is θ itself", gd_one_extra_step),
-                      Mistake("Jacobian computed once", "recompute J at every step: it changes with θ",
-                              gd_jacobian_once),
-                      Mistake("a column vector", _SHAPE, gd_column, detect=_flat_but_same)],
-            off_limits=_NUMERICAL[::-1] + _ANALYTIC,
-        ),
-        Graded(
-            name="dls_step", points=3,
-            expected=expected_dls,
-            generate=_dls_cases,
-            public=[([0.0, 0.0], [10.0, 7.0], 10.0, 7.0, 1.0), ([0.3, 1.2], [-6.0, 9.0], 10.0, 7.0, 2.0)],
-            compare=compare_angles,
-            mistakes=[Mistake("λ not squared", "the damping term is λ²I (damping = λ)", dls_lambda_not_squared),
-                      Mistake("error reversed", "the error is target − f(θ)", dls_error_reversed),
-                      Mistake("gradient step", "that is a gradient step θ + Jᵀe: solve "
-                              "(JᵀJ + λ²I) Δθ = Jᵀe instead", dls_gradient_step),
-                      Mistake("returned the step", "return the new θ = θ + Δθ, not Δθ", dls_step_only),
-                      Mistake("damping left out", "that is the undamped Gauss-Newton step (JᵀJ)⁻¹Jᵀe, "
-                              "which fails where J is singular (the stretched arm): add λ²I to JᵀJ, "
-                              "with λ = damping", dls_undamped, detect=_undamped),
-                      Mistake("a column vector", _SHAPE, dls_column, detect=_flat_but_same)],
-            off_limits=_NUMERICAL[::-1],
-        ),
-        Graded(
-            name="ik_lm", points=4,
-            expected=best_distance,
-            generate=_lm_cases,
-            public=[(0.0, 12.0, [10.0, 7.0, 4.0], [(-1.5, 1.5)] * 3),
-                    (15.0, 20.0, [10.0, 7.0, 4.0], [(-1.5, 1.5)] * 3),   # 25 mm away: 4 mm short
-                    (-3.0, 8.0, [6.0, 5.0], [(0.0, 2.0), (0.5, 2.5)]),
-                    # the lecture's own hard case: from θ = 0 the search stalls against a limit
-                    (113.8, 41.1, [100.0, 60.0], [(0.0, np.pi / 2), (-np.pi / 2, np.pi / 2)])],
-            compare=judge_lm, expected_text=text_lm,
-            mistakes=[Mistake("joint limits ignored", "the answer must lie inside the limits: clip every "
-                              "trial θ onto them", ik_lm_no_limits, detect=_outside_limits),
-                      Mistake("a column vector", _SHAPE, ik_lm_column, detect=_flat_but_same),
-                      Mistake("stuck (no restarts?)", "the search stopped short of the target (against a "
-                              "limit or in a local minimum): restart from several random configurations "
-                              "inside the limits and keep the best", ik_lm_no_restarts,
-                              detect=_inside_but_short)],
-            off_limits=_NUMERICAL[::-1] + _ANALYTIC,
-        ),
-    ],
-)
