@@ -29,7 +29,8 @@ import kinelib  # noqa: E402
 import kinelib.ik as ik  # noqa: E402
 from autograder import results, scoring, specs  # noqa: E402
 from autograder.child import wire  # noqa: E402
-from autograder.specs import ex06  # noqa: E402
+from autograder.specs.base import angles_close, wrap_angle  # noqa: E402
+from autograder.specs.ex06 import answers, public  # noqa: E402
 
 SPEC = specs.load("ex06")
 SEEDS = range(12)
@@ -77,11 +78,11 @@ def hidden(name, seed):
 
 
 def test_lift_angle_reaches_the_height_or_the_nearest_one_by_fk():
-    lo, hi = (COZMO.position("lift_attach", {"shoulder": q})[2] for q in ex06.SHOULDER_LIMITS)
+    lo, hi = (COZMO.position("lift_attach", {"shoulder": q})[2] for q in public.SHOULDER_LIMITS)
     assert math.isclose(lo, 8.0, abs_tol=1e-9) and math.isclose(hi, 68.0, abs_tol=1e-9)
     for seed in SEEDS:
         for (z,) in SPEC.cases(seed)["lift_angle_for_z"]:
-            q = ex06.expected_lift_angle_for_z(z)
+            q = answers.expected_lift_angle_for_z(z)
             assert math.isclose(COZMO.position("lift_attach", {"shoulder": q})[2], min(max(z, lo), hi),
                                 abs_tol=1e-9)
 
@@ -95,23 +96,23 @@ def _head_miss(q, x, z):
 
 
 def test_head_angle_looks_at_the_point_or_is_the_limit_of_the_wrapped_angle():
-    grid = np.linspace(*ex06.HEAD_LIMITS, 2001)
+    grid = np.linspace(*public.HEAD_LIMITS, 2001)
     for seed in SEEDS:
         for x, z in SPEC.cases(seed)["head_angle_to_look_at"]:
-            q = ex06.expected_head_angle(x, z)
+            q = answers.expected_head_angle(x, z)
             assert math.isclose(q, float(ik.cozmo_head_look_at((x, 0.0, z)).q["head"]), abs_tol=1e-9)
             miss, along = _head_miss(q, x, z)
             if miss < 1e-6 and along > 0:
                 continue
             # no head angle inside the limits looks at it, and the answer is a limit
-            assert q in ex06.HEAD_LIMITS
+            assert q in public.HEAD_LIMITS
             assert min(_head_miss(t, x, z)[0] if _head_miss(t, x, z)[1] > 0 else 1e9 for t in grid[::20]) > 0.5
 
 
 def test_turn_and_drive_puts_the_lift_above_the_object_facing_it():
     for seed in SEEDS:
         for x, y, shoulder in SPEC.cases(seed)["turn_and_drive"]:
-            turn, distance = ex06.expected_turn_and_drive(x, y, shoulder)
+            turn, distance = answers.expected_turn_and_drive(x, y, shoulder)
             assert -math.pi < turn <= math.pi
             # the move, as the world joint's pose: turn about cor (x = −19), then drive along the heading
             cor = np.array([-19.0, 0.0])
@@ -133,7 +134,7 @@ def _looks_at(pan, tilt, p, tol=1e-6):
 
 def _best_look_inside_limits(p, n=181):
     """The smallest angle (degrees) between the optical axis and the point, over a grid of the limits."""
-    pans, tilts = np.meshgrid(np.linspace(*ex06.NECK_LIMITS, n), np.linspace(*ex06.NECK_LIMITS, n))
+    pans, tilts = np.meshgrid(np.linspace(*public.NECK_LIMITS, n), np.linspace(*public.NECK_LIMITS, n))
     T = CALLIOPE.transform("CameraFrame", "BaseFrame", {"NECK:pan": pans.ravel(), "NECK:tilt": tilts.ravel()})
     v = np.asarray(p, dtype=float) - T[:, :3, 3]
     cos = np.einsum("ij,ij->i", v, T[:, :3, 2]) / np.linalg.norm(v, axis=1)
@@ -144,49 +145,49 @@ def test_calliope_look_at_by_fk_and_as_kinelib_says():
     kinds = {"facing": 0, "turned": 0, "neither": 0, "pan axis": 0}
     for seed in SEEDS:
         for args in SPEC.cases(seed)["calliope_look_at"]:
-            pan, tilt = ex06.expected_calliope_look_at(*args)
-            pairs, inside = ex06.look_branches(*args)
+            pan, tilt = answers.expected_calliope_look_at(*args)
+            pairs, inside = answers.look_branches(*args)
             r = ik.calliope_look_at(args)
             assert bool(r.success) == any(inside), args
             if any(inside):
                 assert all(abs(a) <= math.radians(150) + 1e-12 for a in (pan, tilt))
                 assert _looks_at(pan, tilt, args), args
                 assert _looks_at(r.q["NECK:pan"], r.q["NECK:tilt"], args)
-                kinds["pan axis" if args[:2] == (ex06.PAN_X, 0.0) else "facing" if inside[0] else "turned"] += 1
+                kinds["pan axis" if args[:2] == (public.PAN_X, 0.0) else "facing" if inside[0] else "turned"] += 1
             else:
                 # kinelib's closest q is the same pair, and nothing inside the limits looks at the point
-                assert ex06.angles_close([pan, tilt], [r.q["NECK:pan"], r.q["NECK:tilt"]])
+                assert angles_close([pan, tilt], [r.q["NECK:pan"], r.q["NECK:tilt"]])
                 assert _best_look_inside_limits(args) > 3.0, args
                 kinds["neither"] += 1
             # either pair inside the limits that looks at it is right, and the judge takes it
             for pair, ok in zip(pairs, inside):
                 if ok:
                     assert _looks_at(*pair, args)
-                    assert ex06.judge_calliope_look_at(args, (pan, tilt), wire.Value(array=np.array(pair))).ok
+                    assert public.judge_calliope_look_at(args, (pan, tilt), wire.Value(array=np.array(pair))).ok
     assert all(n >= len(SEEDS) for n in kinds.values()), kinds
 
 
 def _arm_faces(q, p):
-    psi = q[0] + ex06.HEADING0
-    return (p[0] - ex06.BASE_AXIS[0]) * math.cos(psi) + (p[1] - ex06.BASE_AXIS[1]) * math.sin(psi) >= 0
+    psi = q[0] + public.HEADING0
+    return (p[0] - public.BASE_AXIS[0]) * math.cos(psi) + (p[1] - public.BASE_AXIS[1]) * math.sin(psi) >= 0
 
 
 def test_calliope_arm_solutions_reach_by_fk_and_are_kinelibs_facing_branches():
     sizes = {0: 0, 1: 0, 2: 0}
     for seed in SEEDS:
         for args in SPEC.cases(seed)["calliope_arm_ik"]:
-            mine = ex06.expected_arm(*args)
+            mine = answers.expected_arm(*args)
             sizes[len(mine)] += 1
             for sol in mine:
                 assert all(-math.pi < a <= math.pi for a in sol)
-                assert ex06._in_arm_limits(sol)
-                assert np.allclose(ex06.gripper_position(sol), args[:3], atol=1e-6)
-                assert ex06.angles_close(sum(sol[1:]), args[3])
+                assert public._in_arm_limits(sol)
+                assert np.allclose(public.gripper_position(sol), args[:3], atol=1e-6)
+                assert angles_close(sum(sol[1:]), args[3])
             theirs = [tuple(float(v) for v in b[:4]) for b in ik.calliope_arm(args[:3], args[3])]
             facing = [t for t in theirs if _arm_faces(t, args)]
             assert len(facing) == len(mine), (args, mine, theirs)
             for sol, t in zip(mine, facing):
-                assert ex06.angles_close(sol, t), (args, mine, theirs)
+                assert angles_close(sol, t), (args, mine, theirs)
     assert sizes[0] >= 2 * len(SEEDS) and sizes[1] >= len(SEEDS) and sizes[2] >= 3 * len(SEEDS), sizes
 
 
@@ -197,24 +198,24 @@ def test_calliope_arm_solutions_reach_by_fk_and_are_kinelibs_facing_branches():
 def test_hidden_cases_hold_every_rule(seed):
     arm = hidden("calliope_arm_ik", seed)
     # the wrap before the limits matters, and what it saves is right by FK
-    wrap_cases = [a for a in arm if len(ex06.arm_limits_before_wrap(*a)) < len(ex06.expected_arm(*a))]
+    wrap_cases = [a for a in arm if len(answers.arm_limits_before_wrap(*a)) < len(answers.expected_arm(*a))]
     assert len(wrap_cases) >= 2
     # the boundary of the reach: two equal entries, c2 past 1 by round-off only
-    boundary = [a for a in arm if len(ex06.expected_arm(*a)) == 2
-                and ex06.angles_close(*ex06.expected_arm(*a))]
-    assert boundary and all(1 < ex06._arm_plane(*a)[3] < 1 + 1e-12 for a in boundary)
+    boundary = [a for a in arm if len(answers.expected_arm(*a)) == 2
+                and angles_close(*answers.expected_arm(*a))]
+    assert boundary and all(1 < answers._arm_plane(*a)[3] < 1 + 1e-12 for a in boundary)
     # the base's limits and out of reach: []
-    assert sum(not ex06.expected_arm(*a) for a in arm) >= 2
+    assert sum(not answers.expected_arm(*a) for a in arm) >= 2
     # a target the arm reaches inside the limits only over its back, which the task leaves out
-    backs = [(a, s) for a in arm for s in ex06.arm_over_the_back_too(*a)
-             if not any(ex06.angles_close(s, e) for e in ex06.expected_arm(*a))]
+    backs = [(a, s) for a in arm for s in answers.arm_over_the_back_too(*a)
+             if not any(angles_close(s, e) for e in answers.expected_arm(*a))]
     assert backs
     for a, sol in backs:   # really a solution by FK, reaching over the back
-        assert np.allclose(ex06.gripper_position(sol), a[:3], atol=1e-6) and ex06.angles_close(sum(sol[1:]), a[3])
-        assert ex06._ahead(sol, a) < 0 and ex06._in_arm_limits(sol)
+        assert np.allclose(public.gripper_position(sol), a[:3], atol=1e-6) and angles_close(sum(sol[1:]), a[3])
+        assert answers._ahead(sol, a) < 0 and public._in_arm_limits(sol)
     # behind the head, a little above the pivot: the wrap decides
     head = hidden("head_angle_to_look_at", seed)
-    assert any(ex06.head_no_wrap(*a) != ex06.expected_head_angle(*a) for a in head)
+    assert any(answers.head_no_wrap(*a) != answers.expected_head_angle(*a) for a in head)
     # the lift: exactly at a limit, and past asin's domain on both sides
     zs = [a[0] for a in hidden("lift_angle_for_z", seed)]
     assert any(z in (8.0, 68.0) for z in zs) and min(zs) < -45 and max(zs) > 87
@@ -246,8 +247,8 @@ def test_every_mistake_loses_points_and_is_named_on_every_seed(name, k, mistake)
         assert m.hint in r.output
 
 
-CONSTANTS = {"lift_angle_for_z": [0.0, ex06.SHOULDER_LIMITS[0], ex06.SHOULDER_LIMITS[1]],
-             "head_angle_to_look_at": [0.0, ex06.HEAD_LIMITS[0], ex06.HEAD_LIMITS[1]],
+CONSTANTS = {"lift_angle_for_z": [0.0, public.SHOULDER_LIMITS[0], public.SHOULDER_LIMITS[1]],
+             "head_angle_to_look_at": [0.0, public.HEAD_LIMITS[0], public.HEAD_LIMITS[1]],
              "turn_and_drive": [(0.0, 0.0), (math.pi, 0.0)],
              "calliope_look_at": [(0.0, 0.0), (math.radians(150), 0.0)],
              "calliope_arm_ik": [[], None, [(0.0, 0.0, 0.0, 0.0)]]}
@@ -262,16 +263,23 @@ def test_an_answer_that_ignores_its_input_earns_nothing(name):
 
 
 def test_degrees_are_called_degrees_not_a_turn_of_thousands_of_degrees():
-    r = grade("turn_and_drive", ex06.turn_degrees)
+    r = grade("turn_and_drive", answers.turn_degrees)
     assert "degrees" in r.output and "5157" not in r.output and "°, drive" not in r.output
-    for name, wrong in [("head_angle_to_look_at", ex06.head_degrees), ("calliope_look_at", ex06.look_degrees),
-                        ("calliope_arm_ik", ex06.arm_degrees), ("lift_angle_for_z", ex06.lift_angle_for_z_degrees)]:
+    for name, wrong in [("head_angle_to_look_at", answers.head_degrees), ("calliope_look_at", answers.look_degrees),
+                        ("calliope_arm_ik", answers.arm_degrees),
+                        ("lift_angle_for_z", answers.lift_angle_for_z_degrees)]:
         assert "you returned degrees" in grade(name, wrong).output
+
+
+def lift_angle_for_z_nan(z):
+    """np.arcsin unclamped: past ±1 the NaN a student gets (the hint's detector knows it, no wrong version does)."""
+    q = np.arcsin((z - 21.0) / 66.0)
+    return float(np.clip(q, np.arcsin(-13 / 66), np.arcsin(47 / 66)))
 
 
 def test_nan_feedback_says_clamp_before_asin():
     with np.errstate(invalid="ignore"):   # np.arcsin past ±1: the NaN a student gets
-        r = grade("lift_angle_for_z", ex06.lift_angle_for_z_nan)
+        r = grade("lift_angle_for_z", lift_angle_for_z_nan)
     assert "NaN" in r.output and "Clamp it into [−1, 1] before asin" in r.output
 
     def look_nan(x, y, z):   # np.arcsin unclamped on a point too close: NaN, the judge says clamp
@@ -281,7 +289,7 @@ def test_nan_feedback_says_clamp_before_asin():
 
 
 def test_none_where_the_rule_is_an_empty_list_is_said():
-    r = grade("calliope_arm_ik", ex06.arm_none_for_no_solution)
+    r = grade("calliope_arm_ik", answers.arm_none_for_no_solution)
     assert "return [] (an empty list), not None" in r.output and r.score < r.max_score
 
 
@@ -289,7 +297,7 @@ def test_kinelibs_rot_z_slides_in_the_arm_is_named_as_the_slides_rotation():
     """A student who turns the gripper offset with kinelib's rotations: rot_z passes, rot_z_slides is named."""
     def arm_with(rot):
         def solve(x, y, z, pitch):
-            bx, by = ex06.BASE_AXIS
+            bx, by = public.BASE_AXIS
             dx, dy = x - bx, y - by
             a = math.sqrt(dx * dx + dy * dy - 1.376 ** 2)
             base = math.atan2(dy, dx) + math.atan2(1.376, a) - math.radians(5.0)
@@ -305,8 +313,8 @@ def test_kinelibs_rot_z_slides_in_the_arm_is_named_as_the_slides_rotation():
                 s2 = sign * math.sqrt(1 - c2 * c2)
                 elbow = math.atan2(s2, c2)
                 shoulder = math.atan2(vw, hw) - math.atan2(L2 * s2, L1 + L2 * c2)
-                q = tuple(float(ex06.wrap_angle(t)) for t in (base, shoulder, elbow, pitch - shoulder - elbow))
-                if ex06._in_arm_limits(q):
+                q = tuple(float(wrap_angle(t)) for t in (base, shoulder, elbow, pitch - shoulder - elbow))
+                if public._in_arm_limits(q):
                     out.append(q)
             return out
         return solve
@@ -331,7 +339,7 @@ def test_unwrapped_but_equivalent_answers_are_accepted():
             assert r.score == r.max_score, (name, r.output)
 
     def turned_when_possible(x, y, z):   # prefers the over-the-top pair wherever it exists
-        pairs, inside = ex06.look_branches(x, y, z)
+        pairs, inside = answers.look_branches(x, y, z)
         return pairs[1] if inside[1] else SOLUTION["calliope_look_at"](x, y, z)
 
     for seed in range(4):
@@ -344,14 +352,15 @@ def test_kinelibs_look_at_puts_the_facing_pair_first_alone_and_in_a_batch():
     targets = []
     for _ in range(20):
         az, d = math.radians(float(rng.uniform(95, 145))) * float(rng.choice([-1, 1])), float(rng.uniform(400, 1500))
-        targets.append((ex06.PAN_X + d * math.cos(az), d * math.sin(az), ex06.TILT_Z + float(rng.uniform(300, 900))))
+        targets.append((public.PAN_X + d * math.cos(az), d * math.sin(az),
+                        public.TILT_Z + float(rng.uniform(300, 900))))
     batch = ik.calliope_look_at(np.array(targets))
     both = 0
     for k, t in enumerate(targets):
         one = ik.calliope_look_at(t)
-        facing = ex06.look_branches(*t)[0][0]
+        facing = answers.look_branches(*t)[0][0]
         both += len(one) == 2
-        assert ex06.angles_close(one[0], facing)    # facing first, when the turned-round pair is inside too
-        assert ex06.angles_close([one.q["NECK:pan"], one.q["NECK:tilt"]], facing)
-        assert ex06.angles_close([batch.q["NECK:pan"][k], batch.q["NECK:tilt"][k]], facing)
+        assert angles_close(one[0], facing)    # facing first, when the turned-round pair is inside too
+        assert angles_close([one.q["NECK:pan"], one.q["NECK:tilt"]], facing)
+        assert angles_close([batch.q["NECK:pan"][k], batch.q["NECK:tilt"][k]], facing)
     assert both >= 5

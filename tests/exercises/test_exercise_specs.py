@@ -27,7 +27,8 @@ sys.path.insert(0, str(ROOT))
 
 from autograder import results, scoring, specs  # noqa: E402
 from autograder.child import wire  # noqa: E402
-from autograder.specs import ex06  # noqa: E402
+from autograder.specs.base import wrap_angle  # noqa: E402
+from autograder.specs.ex06 import answers as ex06_answers, public as ex06_public  # noqa: E402
 from autograder.specs.ex04 import answers as ex04_answers  # noqa: E402
 
 
@@ -112,8 +113,8 @@ def test_ex06_head_agrees_with_kinelib():
     import kinelib.ik as ik
     for seed in range(3):
         for x, z in EX06.cases(seed)["head_angle_to_look_at"]:
-            assert math.isclose(ex06.expected_head_angle(x, z), float(ik.cozmo_head_look_at((x, 0.0, z)).q["head"]),
-                                abs_tol=1e-9)
+            assert math.isclose(ex06_answers.expected_head_angle(x, z),
+                                float(ik.cozmo_head_look_at((x, 0.0, z)).q["head"]), abs_tol=1e-9)
 
 
 def test_ex06_turn_and_drive_agrees_with_kinelib():
@@ -121,18 +122,18 @@ def test_ex06_turn_and_drive_agrees_with_kinelib():
     for x, y, shoulder in EX06.cases(0)["turn_and_drive"]:
         z = 21.0 + 66.0 * math.sin(shoulder)           # the lift height that this shoulder angle gives
         r = ik.cozmo_approach((x, y, z))
-        turn, distance = ex06.expected_turn_and_drive(x, y, shoulder)
+        turn, distance = ex06_answers.expected_turn_and_drive(x, y, shoulder)
         assert math.isclose(r.q["shoulder"], shoulder, abs_tol=1e-9)
-        assert abs(float(ex06.wrap_angle(turn - r.heading))) < 1e-9 and math.isclose(distance, r.distance, abs_tol=1e-6)
+        assert abs(float(wrap_angle(turn - r.heading))) < 1e-9 and math.isclose(distance, r.distance, abs_tol=1e-6)
 
 
 def test_ex06_lift_angle_for_z_reaches_the_height_by_fk():
     import kinelib
     robot = kinelib.robots.cozmo()
     for (z,) in EX06.cases(0)["lift_angle_for_z"]:
-        q = ex06.expected_lift_angle_for_z(z)
+        q = ex06_answers.expected_lift_angle_for_z(z)
         reached = robot.position("lift_attach", {"shoulder": q})[2]
-        lo, hi = (robot.position("lift_attach", {"shoulder": v})[2] for v in ex06.SHOULDER_LIMITS)
+        lo, hi = (robot.position("lift_attach", {"shoulder": v})[2] for v in ex06_public.SHOULDER_LIMITS)
         assert math.isclose(reached, min(max(z, lo), hi), abs_tol=1e-9)
 
 
@@ -142,18 +143,19 @@ def test_ex06_calliope_look_at_kinelib_answers_pass_the_judge():
     for args in EX06.cases(0)["calliope_look_at"]:
         for branch in ik.calliope_look_at(args):
             got = Value(array=np.array(branch, dtype=float))
-            assert ex06.judge_calliope_look_at(args, None, got).ok
-        assert ex06.judge_calliope_look_at(args, None, Value(array=np.array(ex06.expected_calliope_look_at(*args)))).ok
+            assert ex06_public.judge_calliope_look_at(args, None, got).ok
+        expected = ex06_answers.expected_calliope_look_at(*args)
+        assert ex06_public.judge_calliope_look_at(args, None, Value(array=np.array(expected))).ok
 
 
 def test_ex06_arm_solutions_are_kinelib_branches():
     import kinelib.ik as ik
     for args in EX06.cases(0)["calliope_arm_ik"]:
-        mine = ex06.expected_arm(*args)
+        mine = ex06_answers.expected_arm(*args)
         theirs = [tuple(float(v) for v in b[:4]) for b in ik.calliope_arm(args[:3], args[3])]
         for sol in mine:
-            assert any(np.all(np.abs(ex06.wrap_angle(np.subtract(sol, t))) < 1e-6) for t in theirs), (args, sol)
-            assert np.allclose(ex06.gripper_position(sol), args[:3], atol=1e-6)
+            assert any(np.all(np.abs(wrap_angle(np.subtract(sol, t))) < 1e-6) for t in theirs), (args, sol)
+            assert np.allclose(ex06_public.gripper_position(sol), args[:3], atol=1e-6)
 
 
 # ----------------------------------------------------------------------------- ex04 and the reference poses
