@@ -40,87 +40,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parent / "edition"))
 import recorded  # noqa: E402  (the codec; shipped as autograder/specs/_recorded.py)
 
 #: Helpers that the edition's comparisons still use, rewritten on kinelib (or on the recorded values).
-OVERRIDES = {
-    "ex05": {
-        "planar_fk": '''
-def planar_fk(thetas, lengths):
-    """Tip of a planar arm, by kinelib (used to judge IK answers)."""
-    import kinelib.ik
-    return np.array(kinelib.ik.planar_fk(list(thetas), list(lengths)), dtype=float)
-''',
-        "closest_distance": '''
-def closest_distance(x, y, L1, L2):
-    """How close the 2-link tip can get to (x, y): kinelib's closest configuration, by kinelib's FK."""
-    import kinelib.ik
-    best = [float(t) for t in kinelib.ik.two_link_closest(x, y, L1, L2)]
-    return float(np.linalg.norm(planar_fk(best, (L1, L2)) - [x, y]))
-''',
-    },
-    "ex06": {
-        # the look-at judge needs to know whether a pair inside the limits exists: kinelib's solver says
-        "look_branches": '''
-def look_branches(x, y, z):
-    """Calliope's look-at pair by kinelib, and whether it is inside the limits (the judge's question)."""
-    import kinelib.ik
-    r = kinelib.ik.calliope_look_at([x, y, z])
-    return [(float(r.q["NECK:pan"]), float(r.q["NECK:tilt"]))], [bool(r.success)]
-''',
-    },
-    "ex07": {
-        "planar_fk": '''
-def planar_fk(thetas, lengths):
-    """Tip of a planar arm, by kinelib."""
-    import kinelib.ik
-    return np.array(kinelib.ik.planar_fk(list(thetas), list(lengths)), dtype=float)
-''',
-        "_undamped": '''
-def _undamped(args, expected, got):
-    """The undamped step where JᵀJ is invertible (recorded); where it is singular, any failure."""
-    import kinelib.ik
-    import kinelib.robots
-    from .base import same_allclose
-    theta, target, L1, L2, damping = args
-    J = kinelib.ik.jacobian(kinelib.robots.planar_arm([L1, L2]), "J2", {"J0": theta[0], "J1": theta[1]})[:2]
-    if np.linalg.cond(J.T @ J) > 1e10:
-        return True
-    try:
-        wrong = dls_undamped(*args)
-    except Exception:  # noqa: BLE001
-        return False
-    return same_allclose(wrong, got)
-''',
-    },
-}
+OVERRIDES = {}
 
 #: What each edition module keeps besides the recorded mistakes (reviewed: comparisons, judges,
 #: detectors, public inputs, constants, imports).  A change here is a review of the new code.
-KEPT = {
-    "ex05": {"math", "np", "Graded", "Mistake", "Outcome", "Spec", "Value", "angles_close", "compare_allclose",
-             "same_angles", "short", "planar_fk", "closest_distance", "_rows", "_tol", "SIN_TOL", "_judge_branches",
-             "judge_two_link", "judge_three_link", "judge_closest", "judge_one_link", "_nan_instead_of_empty",
-             "_no_answer_when_unreachable", "_ONE_BRANCH", "_ORDER", "_ATAN", "SPEC",
-             "_on_boundary", "_not_a_list", "text_branches", "text_closest", "text_one_link",
-             "_none_instead_of_empty", "_fails_at_base", "_BOUNDARY", "_NONE"},
-    "ex06": {"math", "np", "Graded", "Mistake", "Outcome", "Spec", "Value", "angles_close", "compare_allclose",
-             "same_angles", "short", "wrap_angle", "NECK_LIMITS", "ARM_LIMITS_DEG", "ARM_JOINTS",
-             "_in_arm_limits", "_calliope", "gripper_position", "_pair", "judge_turn_and_drive", "same_pair",
-             "same_turn", "judge_calliope_look_at", "judge_arm", "_PLANAR", "_CLAMP", "SPEC", "no_value_outcome",
-             # robots.md's numbers, the hints and their detectors, the wrap and clamp the judges use;
-             # look_branches is rewritten on kinelib (OVERRIDES)
-             "LIFT", "SHOULDER_X", "SHOULDER_Z", "_ASIN", "_DEGREES", "_NAN_HINT",
-             "_clamp", "_degrees_note", "_nan_or_raise_past_asin", "_none_where_empty", "_w", "functools",
-             "look_branches"},
-    "ex07": {"np", "Graded", "Mistake", "Outcome", "Spec", "Value", "compare_allclose", "short",
-             "planar_fk", "judge_lm", "_in_limit_range", "_outside_limits", "_inside_but_short", "_undamped",
-             "_NUMERICAL", "_ANALYTIC", "SPEC", "math", "compare_angles", "_flat_but_same", "text_lm", "_SHAPE"},
-    # the judges call kinelib.orientation (exp map, matrix_from_rpy) rather than re-implement a task
-    "ex08": {"math", "np", "Graded", "Mistake", "Outcome", "Raised", "Spec", "Value", "compare_allclose",
-             "_H", "_C15", "_S15", "_RZ05", "_RY180", "_PUBLIC_WIDE", "_GIMBAL", "_RX03", "_RZ3", "_RZM3",
-             "_C29", "_S29", "_GOAL_MIX", "_FROM_MIX",
-             "_answer", "_judge_rotation_vector", "judge_rotation_vector", "judge_orientation_error", "judge_rpy",
-             "judge_quaternion", "same_up_to_sign", "compare_matrix", "returns_instead_of_raising",
-             "_four_by_four", "_DEGREES", "_SPECIAL", "SPEC"},
-}
+KEPT = {}
 
 #: Names of the statements the edition adds to every module.
 _ADDED = {"_recorded", "_REC"}
