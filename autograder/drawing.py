@@ -1,9 +1,9 @@
 """The picture toolkit of ``--html``: small PNG figures drawn from plain numbers.
 
 Generic pieces only; what to draw for which exercise lives in the exercise's
-spec module (``Spec.draw`` in ``specs/exNN.py``).  The inputs are the plain
-case data of :func:`autograder.html.plain_cases`: lists of floats and the
-wire's tagged arrays, never an object from the child.
+spec (``Spec.draw``, in ``specs/exNN/answers.py``).  The inputs are the plain
+case data of :meth:`autograder.results.FailingCase.to_dict`: lists of floats
+and the wire's tagged arrays, never an object from the child.
 
 matplotlib is imported only when a picture is drawn (inside :class:`Canvas`),
 never by ``import autograder.drawing``; it draws on the Agg canvas, without
