@@ -57,9 +57,9 @@ def main() -> None:
         batch = timed([py, "-m", "autograder", *paths, "--jobs", "2", "--no-cache", "--quiet"])
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    from autograder import sandbox
+    from autograder import launcher
 
-    print(f"isolation: {sandbox.describe(sandbox.mode())}")
+    print(f"isolation: {launcher.describe(launcher.mode())}")
     print(f"bare 'import numpy, sympy':   {bare:7.3f} s")
     print(f"grade one submission:        {one:7.3f} s   ratio {one / bare:5.2f}x  (target <= 1.5x)")
     print(f"grade {args.n} with --jobs 2:    {batch:7.3f} s   ratio {batch / bare:5.1f}x  "
