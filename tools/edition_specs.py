@@ -14,24 +14,18 @@ each a look-up of what it gives on the public cases (``tools/edition/recorded.py
   values (a symbolic one: its numbers at the case's points);
 - the pictures (``Spec.draw``) are None.
 
-Anything else ``__init__.py`` takes from answers.py stops the release (:class:`SpecError`).
-
-A spec that is still a module ``exNN.py`` (the older layout) is rewritten instead, as before:
-``expected=`` and the known mistakes become recorded values, ``generate=`` and ``draw=`` go,
-the helpers the comparisons still need are rewritten on kinelib (:data:`OVERRIDES`), and what is
-left must be exactly the reviewed list :data:`KEPT`.
+Anything else ``__init__.py`` takes from answers.py, a ``public.py`` that imports answers, or a
+spec that is not such a package stops the release (:class:`SpecError`).  Nothing is rewritten:
+what a student reads of a spec is the instructor's own text.
 """
 
 from __future__ import annotations
 
 import ast
 import importlib
-import inspect
 import json
 import sys
 from pathlib import Path
-
-import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -39,22 +33,12 @@ sys.path.insert(0, str(Path(__file__).resolve().parent / "edition"))
 
 import recorded  # noqa: E402  (the codec; shipped as autograder/specs/_recorded.py)
 
-#: Helpers that the edition's comparisons still use, rewritten on kinelib (or on the recorded values).
-OVERRIDES = {}
-
-#: What each edition module keeps besides the recorded mistakes (reviewed: comparisons, judges,
-#: detectors, public inputs, constants, imports).  A change here is a review of the new code.
-KEPT = {}
-
-#: Names of the statements the edition adds to every module.
-_ADDED = {"_recorded", "_REC"}
+#: The files of a spec package; the edition copies the first two and writes the third.
+PACKAGE_FILES = ("__init__.py", "public.py", "answers.py")
 
 
 class SpecError(ValueError):
-    """A spec module has a shape the edition cannot rewrite safely (or an unreviewed change)."""
-
-
-# ----------------------------------------------------------------------------- recording
+    """A spec has a shape the edition cannot ship without its answers."""
 
 
 def _result(call):
@@ -63,178 +47,6 @@ def _result(call):
         return {"value": recorded.encode(call())}
     except Exception as exc:  # noqa: BLE001 - a known mistake may raise, as the student's code would
         return {"raises": type(exc).__name__}
-
-
-def _numbers_at_points(fn, args, points_at):
-    """A symbolic function's numbers at a case's points, as the instructor's ex02 ``_detector`` computes them."""
-    import sympy
-
-    symbols = [sympy.Symbol(a.name, real=True) for a in args]
-    value = fn(*symbols)
-    numbers = []
-    for point in points_at(args):
-        mapping = {s: point[s.name] for s in symbols}
-        numbers.append(np.asarray(sympy.Matrix(value).subs(mapping).evalf(), dtype=float))
-    return np.array(numbers)
-
-
-def wrong_functions(spec, module) -> dict:
-    """``{name: function}`` of every known mistake; each must be a module-level function of ``module``."""
-    out = {}
-    for g in spec.functions:
-        for m in g.mistakes:
-            name = getattr(m.wrong, "__name__", "")
-            if getattr(module, name, None) is not m.wrong:
-                raise SpecError(f"{spec.exercise}.{g.name}: mistake {m.name!r} is not a module-level function "
-                                f"(the edition records mistakes by their function's name)")
-            out[name] = m.wrong
-    return out
-
-
-def record(spec, module) -> dict:
-    """The data of the edition's module: expected values, mistakes' values and public cases (public cases only)."""
-    data = {"exercise": spec.exercise, "expected": {}, "wrong": {}, "public": {}}
-    for g in spec.functions:
-        cases = [tuple(a) for a in g.public]
-        data["public"][g.name] = [recorded.encode(a) for a in cases]
-        for a, back in zip(cases, data["public"][g.name]):
-            if recorded.key(recorded.decode(back)) != recorded.key(a):
-                raise SpecError(f"{spec.exercise}.{g.name}: a public case that does not survive recording: {a!r}")
-        data["expected"][g.name] = {recorded.key(a): {"value": recorded.encode(g.expected_value(a))} for a in cases}
-        for m in g.mistakes:
-            if g.points_at is not None and m.detect is None:
-                raise SpecError(f"{spec.exercise}.{g.name}: a symbolic mistake without detect= cannot be recorded")
-            table = data["wrong"].setdefault(m.wrong.__name__, {})
-            for a in cases:
-                if g.points_at is not None:
-                    table[recorded.key(a)] = _result(lambda: _numbers_at_points(m.wrong, a, g.points_at))
-                else:
-                    table[recorded.key(a)] = _result(lambda: m.wrong(*a))
-    return data
-
-
-# ----------------------------------------------------------------------------- rewriting the source
-
-
-class _Scrub(ast.NodeTransformer):
-    """``Graded(expected=..., generate=...)`` and ``Spec(draw=...)`` without the code they name."""
-
-    def visit_Call(self, node):
-        self.generic_visit(node)
-        name = node.func.id if isinstance(node.func, ast.Name) else getattr(node.func, "attr", None)
-        if name == "Graded":
-            if node.args:
-                raise SpecError("Graded(...) with positional arguments: use keywords")
-            for kw in node.keywords:
-                if kw.arg == "expected":
-                    kw.value = ast.Attribute(ast.Name("_REC", ast.Load()), "recorded_below", ast.Load())
-                elif kw.arg == "generate":
-                    kw.value = ast.Attribute(ast.Name("_REC", ast.Load()), "no_hidden_cases", ast.Load())
-        elif name == "Spec":
-            for kw in node.keywords:
-                if kw.arg == "draw":
-                    kw.value = ast.Constant(None)
-        return node
-
-
-def _bound(stmt) -> set:
-    """The names a top-level statement binds."""
-    if isinstance(stmt, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
-        return {stmt.name}
-    if isinstance(stmt, ast.ImportFrom) and stmt.module == "__future__":
-        return {"__future__"}
-    if isinstance(stmt, (ast.Import, ast.ImportFrom)):
-        return {(a.asname or a.name).split(".")[0] for a in stmt.names}
-    if isinstance(stmt, (ast.Assign, ast.AnnAssign)):
-        targets = stmt.targets if isinstance(stmt, ast.Assign) else [stmt.target]
-        return {n.id for t in targets for n in ast.walk(t) if isinstance(n, ast.Name)}
-    return set()
-
-
-def _used(stmt) -> set:
-    """Every name a statement mentions (an over-approximation: it only keeps more)."""
-    return {n.id for n in ast.walk(stmt) if isinstance(n, ast.Name)}
-
-
-def _live(body: list) -> list:
-    """``body`` without the statements (and imported names) that nothing reachable from ``SPEC`` uses."""
-    roots = [s for s in body if "SPEC" in _bound(s) or isinstance(s, ast.ImportFrom) and s.module == "__future__"]
-    live, kept = set(), {id(s) for s in roots}
-    for s in roots:
-        live |= _used(s)
-    changed = True
-    while changed:
-        changed = False
-        for s in body:
-            if id(s) not in kept and _bound(s) & live:
-                kept.add(id(s))
-                live |= _used(s)
-                changed = True
-    out = []
-    for s in body:
-        if id(s) not in kept:
-            continue
-        future = isinstance(s, ast.ImportFrom) and s.module == "__future__"
-        if isinstance(s, (ast.Import, ast.ImportFrom)) and not future:
-            s.names = [a for a in s.names if (a.asname or a.name).split(".")[0] in live]
-        out.append(s)
-    return out
-
-
-def _override(exercise: str, name: str, text: str) -> list:
-    stmts = ast.parse(text.strip() + "\n").body
-    if name not in set().union(*(_bound(s) for s in stmts)):
-        raise SpecError(f"{exercise}: the override of {name} does not define {name}")
-    return stmts
-
-
-def edition_source(exercise: str, source: str, wrong_names, data: dict, overrides=None) -> str:
-    """The edition's text of spec module ``exercise`` (see the module's docstring)."""
-    overrides = OVERRIDES.get(exercise, {}) if overrides is None else overrides
-    tree = _Scrub().visit(ast.parse(source))
-    body = list(tree.body)
-    doc = ast.get_docstring(tree)
-    if doc is not None:
-        body = body[1:]
-    if any(not _bound(s) for s in body):
-        raise SpecError(f"{exercise}: a top-level statement that binds no name (the edition cannot tell its use)")
-    missing = set(overrides) - set().union(*(_bound(s) for s in body))
-    if missing:
-        raise SpecError(f"{exercise}: OVERRIDES name {sorted(missing)}, which the module no longer defines")
-    new_body = []
-    for s in body:
-        replaced = sorted(_bound(s) & set(overrides))
-        if isinstance(s, ast.FunctionDef) and s.name in wrong_names:
-            new_body += ast.parse(f"{s.name} = _REC.wrong({s.name!r})").body
-        elif replaced:
-            new_body += [stmt for name in replaced for stmt in _override(exercise, name, overrides[name])]
-        else:
-            new_body.append(s)
-        if "SPEC" in _bound(s):
-            new_body += ast.parse("SPEC = _REC.freeze(SPEC)").body
-    last_import = max(k for k, s in enumerate(new_body) if isinstance(s, (ast.Import, ast.ImportFrom)))
-    text = json.dumps(data, sort_keys=True)
-    new_body[last_import + 1:last_import + 1] = ast.parse(
-        f"from . import _recorded\n_REC = _recorded.Recorded({text!r})\n").body
-    body = _live(new_body)
-    kept = set().union(*(_bound(s) for s in body)) - set(wrong_names) - _ADDED - {"__future__"}
-    if exercise in KEPT and kept != KEPT[exercise]:
-        raise SpecError(f"{exercise}: the student edition would keep {sorted(kept - KEPT[exercise])} and drop "
-                        f"{sorted(KEPT[exercise] - kept)}; review them (answers?) and update KEPT or OVERRIDES "
-                        f"in tools/edition_specs.py")
-    title = (doc or exercise).strip().split("\n\n")[0]   # the summary paragraph
-    tree.body = [ast.Expr(ast.Constant(f"{title}\n\nThe student edition's spec (generated by tools/release.py from the "
-                                       f"instructor's): public cases only, expected values and known mistakes "
-                                       f"recorded (autograder/specs/_recorded.py).\n"))] + body
-    out = ast.unparse(ast.fix_missing_locations(tree)) + "\n"
-    compile(out, f"{exercise}.py", "exec")
-    return f"# Generated by tools/release.py for the student edition; do not edit.\n{out}"
-
-
-# ----------------------------------------------------------------------------- spec packages
-
-#: The files of a spec package; the edition copies the first two and writes the third.
-PACKAGE_FILES = ("__init__.py", "public.py", "answers.py")
 
 
 def answers_names(init_source: str, exercise: str = "") -> list[str]:
@@ -355,7 +167,7 @@ def write_package(exercise: str, source: Path, dest: Path) -> None:
 
 
 def write_specs(dest: Path) -> list[str]:
-    """Write the edition's ``autograder/specs/`` into ``dest`` (``__init__``, ``base``, ``_recorded``, ``exNN``)."""
+    """Write the edition's ``autograder/specs/`` into ``dest`` (``__init__``, ``base``, ``_recorded``, ``exNN/``)."""
     from autograder import specs
 
     dest.mkdir(parents=True, exist_ok=True)
@@ -365,16 +177,9 @@ def write_specs(dest: Path) -> list[str]:
     (dest / "_recorded.py").write_text(Path(recorded.__file__).read_text(encoding="utf-8"), encoding="utf-8")
     written = []
     for exercise in specs.available():
-        if (source_dir / exercise).is_dir():
-            write_package(exercise, source_dir / exercise, dest / exercise)
-            written.append(exercise)
-            continue
-        if exercise not in KEPT:
-            raise SpecError(f"{exercise}: a new spec module; review it and add it to KEPT in tools/edition_specs.py")
-        module = importlib.import_module(f"autograder.specs.{exercise}")
-        spec = specs.load(exercise)
-        wrongs = wrong_functions(spec, module)
-        text = edition_source(exercise, inspect.getsource(module), wrongs, record(spec, module))
-        (dest / f"{exercise}.py").write_text(text, encoding="utf-8")
+        if not (source_dir / exercise).is_dir():
+            raise SpecError(f"{exercise}: a spec is a package exNN/ ({', '.join(PACKAGE_FILES)}; "
+                            f"autograder/specs/README.md)")
+        write_package(exercise, source_dir / exercise, dest / exercise)
         written.append(exercise)
     return written

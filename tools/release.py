@@ -13,7 +13,8 @@ instructor's.  It holds:
   ``tools/make_exercises.py`` makes of ``solutions/``: no solution block) and
   a student README;
 - ``autograder/``: only what ``from autograder import check`` imports, with
-  spec modules that hold no answer (``tools/edition_specs.py``);
+  specs that hold no answer (each package's ``public.py`` as it is, its ``answers.py`` values
+  recorded on the public cases: ``tools/edition_specs.py``);
 - ``README.md`` (for students), ``course.py`` (``lab`` and ``test``),
   ``tools/courselab.py``, ``tests/test_selfcheck.py``, ``pyproject.toml``
   (the same dependencies), ``binder/`` (repo2docker), ``.gitignore`` and the
@@ -147,7 +148,7 @@ def check_closure(package_dir: Path, roots) -> set[Path]:
 
 
 def write_autograder(dest: Path) -> list[str]:
-    """The edition's ``autograder/``: its spec modules, and every other module the self-check imports."""
+    """The edition's ``autograder/``: its specs, and every other module the self-check imports."""
     import edition_specs
 
     source, package = ROOT / "autograder", dest / "autograder"

@@ -2,9 +2,8 @@
 
 Adding an exercise is dropping in one package (see ``autograder/specs/README.md``): ``exNN/__init__.py``
 (the :class:`~autograder.specs.base.Spec`), ``exNN/public.py`` (what a student may read) and
-``exNN/answers.py`` (what only the grader knows).  The registry below finds every package, or
-module ``exNN.py`` (the older layout, while exercises move to packages), whose name is ``ex``
-followed by two digits, so nothing else needs to change.
+``exNN/answers.py`` (what only the grader knows).  The registry below finds every package whose
+name is ``ex`` followed by two digits, so nothing else needs to change.
 """
 
 from __future__ import annotations
@@ -19,8 +18,8 @@ _ID = re.compile(r"^ex\d\d$")
 
 
 def available() -> list[str]:
-    """The exercise ids that have a spec (package ``exNN/`` or module ``exNN.py``), sorted."""
-    return sorted({m.name for m in pkgutil.iter_modules(__path__) if _ID.match(m.name)})
+    """The exercise ids that have a spec package ``exNN/``, sorted."""
+    return sorted(m.name for m in pkgutil.iter_modules(__path__) if m.ispkg and _ID.match(m.name))
 
 
 def load(exercise: str) -> Spec:

@@ -143,17 +143,11 @@ def test_every_graded_function_of_every_exercise_is_the_blank_stub(edition):
         assert not any(c.get("outputs") for c in nbformat.read(nb, 4).cells if c.cell_type == "code"), nb.name
 
 
-def _package_specs():
-    return [e for e in specs.available() if (ROOT / "autograder" / "specs" / e).is_dir()]
-
-
-def _module_specs():
-    return [e for e in specs.available() if e not in _package_specs()]
-
-
 def test_edition_specs_keep_no_answer(edition):
     """A spec package ships its __init__.py and public.py as they are, and an answers.py of recorded values."""
-    for exercise in _package_specs():
+    assert sorted(p.name for p in (edition / "autograder" / "specs").iterdir() if p.is_file()) == \
+        ["__init__.py", "_recorded.py", "base.py"]   # no spec module: every spec is a package
+    for exercise in specs.available():
         source, shipped = ROOT / "autograder" / "specs" / exercise, edition / "autograder" / "specs" / exercise
         assert sorted(p.name for p in shipped.iterdir() if p.suffix == ".py") == sorted(edition_specs.PACKAGE_FILES)
         for name in ("__init__.py", "public.py"):
@@ -166,25 +160,13 @@ def test_edition_specs_keep_no_answer(edition):
         names = edition_specs.answers_names((source / "__init__.py").read_text(encoding="utf-8"))
         assigned = [t.id for n in tree.body if isinstance(n, ast.Assign) for t in n.targets]
         assert assigned == ["_RECORDED", *names], exercise
-    for exercise in _module_specs():   # the older layout, rewritten by edition_specs
-        tree = ast.parse((edition / "autograder" / "specs" / f"{exercise}.py").read_text(encoding="utf-8"))
-        module = __import__(f"autograder.specs.{exercise}", fromlist=["SPEC"])
-        wrongs = edition_specs.wrong_functions(module.SPEC, module)
-        defined = {n.name for n in tree.body if isinstance(n, ast.FunctionDef)}
-        assert not defined & set(wrongs), exercise           # every known mistake is recorded, not code
-        assert defined <= edition_specs.KEPT[exercise], exercise
-        for call in (n for n in ast.walk(tree) if isinstance(n, ast.Call)):
-            for kw in call.keywords:
-                if kw.arg == "expected":
-                    assert ast.unparse(kw.value) == "_REC.recorded_below", exercise  # a placeholder, no code
     # the answers found in the instructor's specs are gone
     for exercise, names in {"ex05": ["fallback_two_link", "fallback_three_link", "_ik", "_two_link_branch"],
                             "ex06": ["expected_arm", "expected_head_angle", "_arm_variant"],
                             "ex07": ["expected_jacobian", "expected_gradient_descent", "expected_dls", "_J"],
                             "ex03": ["_dh", "_rz"], "ex04": ["_frames", "_box", "expected_bounding_box"]}.items():
         shipped = edition / "autograder" / "specs"
-        text = "".join(p.read_text(encoding="utf-8") for p in [shipped / f"{exercise}.py", *(shipped / exercise).glob("*.py")]
-                       if p.is_file())
+        text = "".join(p.read_text(encoding="utf-8") for p in (shipped / exercise).glob("*.py"))
         for name in names:
             assert f"def {name}(" not in text, (exercise, name)
 
@@ -364,13 +346,15 @@ def test_answers_names_are_what_init_takes_from_answers():
             edition_specs.answers_names(bad)
 
 
-@pytest.mark.skipif(not any(not (ROOT / "autograder" / "specs" / e).is_dir() for e in specs.available()),
-                    reason="every spec is a package: no module is rewritten")
-def test_an_unreviewed_module_spec_change_stops_the_release_and_leaves_nothing(tmp_path, monkeypatch):
-    exercise = [e for e in specs.available() if not (ROOT / "autograder" / "specs" / e).is_dir()][-1]
-    name = sorted(edition_specs.KEPT[exercise] - {"SPEC", "np", "math", "Graded", "Mistake", "Spec"})[0]
-    monkeypatch.setitem(edition_specs.KEPT, exercise, edition_specs.KEPT[exercise] - {name})
-    (tmp_path / "empty").mkdir()
-    with pytest.raises(release.ReleaseError, match=rf"{exercise}: the student edition would keep \['{name}'\]"):
-        release.build(tmp_path / "empty")
-    assert list((tmp_path / "empty").iterdir()) == []
+def test_a_public_part_that_imports_the_answers_or_a_spec_that_is_not_a_package_stops_it(tmp_path):
+    package = tmp_path / "ex99"
+    package.mkdir()
+    for name in edition_specs.PACKAGE_FILES:
+        (package / name).write_text("", encoding="utf-8")
+    (package / "public.py").write_text("from .answers import WRONG\n", encoding="utf-8")
+    with pytest.raises(edition_specs.SpecError, match="public.py imports answers"):
+        edition_specs.write_package("ex99", package, tmp_path / "out")
+    (package / "helpers.py").write_text("", encoding="utf-8")
+    with pytest.raises(edition_specs.SpecError, match="helpers.py too"):
+        edition_specs.write_package("ex99", package, tmp_path / "out")
+    assert not (tmp_path / "out").exists()

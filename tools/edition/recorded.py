@@ -11,8 +11,7 @@ each a look-up of values computed when the edition was made and stored as data h
 - no hidden case (every generator returns none) and no picture.
 
 The comparisons, the judges and the known mistakes' names and hints are the instructor's own
-code and text (``public.py``).  A spec that is still a module ``exNN.py`` is rewritten instead
-(``tools/edition_specs.py``), with the same codec.
+code and text (``public.py``).
 """
 
 from __future__ import annotations
@@ -21,7 +20,7 @@ import json
 
 import numpy as np
 
-__all__ = ["Answers", "Recorded", "NotRecorded", "encode", "decode", "key", "no_hidden_cases"]
+__all__ = ["Answers", "NotRecorded", "encode", "decode", "key", "no_hidden_cases"]
 
 
 class NotRecorded(LookupError):
@@ -127,9 +126,6 @@ class RecordedFunction:
             _raise(result["raises"])
         return decode(result["value"])
 
-    def covers(self, keys) -> bool:
-        return all(k in self._results for k in keys)
-
     def __repr__(self):
         return f"<recorded {self.__name__}>"
 
@@ -167,57 +163,3 @@ class Answers:
         for function, mistake, fn_name, results in self._wrong[name]:
             out[(function, mistake)] = RecordedFunction(fn_name, results)
         return out
-
-
-class Recorded:
-    """The recorded data of one spec module ``exNN.py`` (the older layout, rewritten by ``tools/edition_specs.py``)."""
-
-    def __init__(self, text: str):
-        data = json.loads(text)
-        self.exercise = data["exercise"]
-        self._expected = data["expected"]
-        self._wrong = data["wrong"]
-        self._public = data["public"]
-
-    def wrong(self, name: str) -> RecordedFunction:
-        """The known mistake ``name`` (a module-level function of the instructor's spec), as recorded."""
-        return RecordedFunction(name, self._wrong[name])
-
-    def public_cases(self, graded: str) -> list:
-        """The public cases of the graded function ``graded``, as recorded."""
-        return [decode(case) for case in self._public[graded]]
-
-    @staticmethod
-    def recorded_below(*args):
-        """``Graded.expected`` until :meth:`freeze` puts the recorded values in its place."""
-        raise RuntimeError("the recorded expected values were not applied (Recorded.freeze)")
-
-    @staticmethod
-    def no_hidden_cases(rng):
-        """``Graded.generate`` of the edition: no hidden cases."""
-        return []
-
-    def freeze(self, spec):
-        """``spec`` with the recorded public cases and expected values, no hidden cases and no pictures.
-
-        The recorded cases replace the ones the module computes (the same, up to the last
-        bit of a platform's sin and cos), so that the recorded values always apply.
-
-        Raises
-        ------
-        RuntimeError
-            When a graded function or one of its known mistakes has no recorded values.
-        """
-        for g in spec.functions:
-            if g.name not in self._public:
-                raise RuntimeError(f"{self.exercise}.{g.name}: not recorded (rebuild the student edition)")
-            g.public = self.public_cases(g.name)
-            keys = [key(a) for a in g.public]
-            g.expected = RecordedFunction(f"expected_{g.name}", self._expected[g.name])
-            g.generate = self.no_hidden_cases
-            for m in g.mistakes:
-                if not (isinstance(m.wrong, RecordedFunction) and m.wrong.covers(keys)):
-                    raise RuntimeError(f"{self.exercise}.{g.name}: mistake {m.name!r} is not recorded")
-        spec.n_hidden = 0
-        spec.draw = None
-        return spec
