@@ -23,7 +23,6 @@ from .child import wire
 from .results import CaseResult, Report, TestResult
 from .scoring import score_function
 # re-exported for the callers in tests/exercises that still take it from here; its home is selfcheck
-from .selfcheck import grade_in_process  # noqa: F401
 from .source_rules import point_at_failing_helpers
 
 __all__ = ["grade", "not_graded", "Report", "TestResult", "CaseResult"]

@@ -130,9 +130,10 @@ def _imports(path: Path, package_dir: Path, lookup=None) -> set[Path]:
 
 
 def _existing(parts: list, lookup: Path) -> set[Path]:
+    """The files importing ``parts`` (a module of ``lookup``) runs: the module, and every package around it."""
     rel = Path(*parts) if parts else Path()
     candidates = [rel.with_suffix(".py")] if parts else []
-    candidates.append(rel / "__init__.py")
+    candidates += [Path(*parts[:k]) / "__init__.py" for k in range(len(parts) + 1)]
     return {c for c in candidates if (lookup / c).is_file()}
 
 

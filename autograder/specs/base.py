@@ -319,7 +319,7 @@ class Spec:
         ``draw(function_name, case) -> str or None``: a picture of one failing
         case for ``--html``, as a base64 PNG (None: no picture).  ``case`` is
         the plain dict ``{"args", "expected", "received", "raised"}`` of
-        :func:`autograder.html.plain_cases` (numbers, nested lists and the
+        ``autograder.results.FailingCase.to_dict()`` (numbers, nested lists and the
         wire's tagged arguments; any field may be None).  Build it from
         :mod:`autograder.drawing`, which imports matplotlib only when a
         picture is drawn; an exception counts as no picture.  Without it the

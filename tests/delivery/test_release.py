@@ -37,12 +37,8 @@ sys.path.insert(0, str(ROOT))
 import edition_specs  # noqa: E402
 import release  # noqa: E402
 from autograder import specs  # noqa: E402
+from autograder.selfcheck import grade_in_process  # noqa: E402
 from autograder.specs.base import wrong_source  # noqa: E402
-
-try:   # the self-check's module (its new home), else the runner
-    from autograder.selfcheck import grade_in_process  # noqa: E402
-except ImportError:
-    from autograder.runner import grade_in_process  # noqa: E402
 
 PROBE = Path(__file__).with_name("_selfcheck_probe.py")
 STUB = 'raise NotImplementedError("your code here")'

@@ -31,7 +31,8 @@ import sympy as sp
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
-from autograder import runner, specs  # noqa: E402
+from autograder import specs  # noqa: E402
+from autograder.selfcheck import grade_in_process  # noqa: E402
 from autograder.specs.base import FLOAT_ON_SYMBOL, short  # noqa: E402
 
 SEEDS = (0, 1, 7)
@@ -41,7 +42,7 @@ pytestmark = pytest.mark.filterwarnings("ignore::PendingDeprecationWarning")   #
 
 def grade(exercise, fns, seed=0, public_only=False):
     """``{name: TestResult}`` of live functions, graded in this process on public and hidden cases."""
-    return runner.grade_in_process(specs.load(exercise), fns, public_only=public_only, seed=seed)
+    return grade_in_process(specs.load(exercise), fns, public_only=public_only, seed=seed)
 
 
 def assert_full_marks(exercise, fns):

@@ -22,7 +22,8 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
-from autograder import runner, specs  # noqa: E402
+from autograder import specs  # noqa: E402
+from autograder.selfcheck import grade_in_process  # noqa: E402
 from autograder.launcher import Limits  # noqa: E402
 from autograder.specs.ex04 import answers as ex04_answers, public as ex04_public  # noqa: E402
 from autograder.specs.base import Raised  # noqa: E402
@@ -158,10 +159,10 @@ def _always_raise(*args):
 def test_an_answer_that_ignores_its_input_earns_nothing():
     first = {g.name: g.expected_value(g.public[0]) for g in SPEC.functions}
     functions = {name: _constant(value) for name, value in first.items()}
-    results = runner.grade_in_process(SPEC, functions, public_only=False, seed=1)
+    results = grade_in_process(SPEC, functions, public_only=False, seed=1)
     for name, result in results.items():
         assert result.passed >= 1 and result.score == 0, (name, result.output)
-    raising = runner.grade_in_process(SPEC, {"lift_angle": _always_raise}, public_only=False, seed=1)["lift_angle"]
+    raising = grade_in_process(SPEC, {"lift_angle": _always_raise}, public_only=False, seed=1)["lift_angle"]
     assert raising.passed >= 3 and raising.score == 0, raising.output
 
 
@@ -175,11 +176,11 @@ MISTAKES = [(g.name, k, m.name) for g in SPEC.functions for k, m in enumerate(g.
 def test_each_mistake_fails_a_public_case_and_is_named_by_the_self_check(name, k, mistake):
     g = SPEC.function(name)
     wrong = g.mistakes[k].wrong
-    public = runner.grade_in_process(SPEC, {name: wrong}, public_only=True)[name]
+    public = grade_in_process(SPEC, {name: wrong}, public_only=True)[name]
     assert public.passed < public.total and public.mistake == mistake, public.output
     assert g.mistakes[k].hint in public.output
     for seed in (0, 1):
-        full = runner.grade_in_process(SPEC, {name: wrong}, public_only=False, seed=seed)[name]
+        full = grade_in_process(SPEC, {name: wrong}, public_only=False, seed=seed)[name]
         assert full.score < full.max_score and full.mistake == mistake, full.output
 
 
@@ -192,7 +193,7 @@ def test_degrees_returned_is_called_degrees():
         if not 32 <= h <= 92:
             raise ValueError(h)
         return math.degrees(math.asin((h - 45) / 66))
-    r = runner.grade_in_process(SPEC, {"lift_angle": lift_angle})["lift_angle"]
+    r = grade_in_process(SPEC, {"lift_angle": lift_angle})["lift_angle"]
     assert r.mistake == "degrees" and "you returned degrees" in r.output
 
 
@@ -203,9 +204,9 @@ def test_nan_from_arcsin_gets_the_check_first_hint_and_a_math_asin_student_anoth
     def with_math(h):
         return math.asin((h - 45) / 66)
     with np.errstate(invalid="ignore"):
-        r = runner.grade_in_process(SPEC, {"lift_angle": with_numpy})["lift_angle"]
+        r = grade_in_process(SPEC, {"lift_angle": with_numpy})["lift_angle"]
     assert r.mistake == "NaN from arcsin" and "np.arcsin returned NaN" in r.output, r.output
-    r = runner.grade_in_process(SPEC, {"lift_angle": with_math})["lift_angle"]
+    r = grade_in_process(SPEC, {"lift_angle": with_math})["lift_angle"]
     assert r.mistake == "no range check" and "NaN" not in r.output.split("known mistake:")[1].split("\n")[0]
 
 
@@ -219,7 +220,7 @@ def test_rot_z_slides_is_named_the_slides_transposed_rot_z_not_a_sign_error():
     def lift_attach_in_cor(shoulder):
         return (invert_transform(dh_matrix(0, 0, -19, 0)) @ dh_matrix(21, 0, -39, math.pi / 2) @ rot_z_slides(shoulder)
                 @ dh_matrix(0, 0, 66, 0) @ rot_z_slides(-shoulder))
-    results = runner.grade_in_process(SPEC, {"camera_in_base": camera_in_base, "lift_attach_in_cor": lift_attach_in_cor})
+    results = grade_in_process(SPEC, {"camera_in_base": camera_in_base, "lift_attach_in_cor": lift_attach_in_cor})
     for r in results.values():
         assert r.mistake == "the slides' transposed RotZ", r.output
         assert "kinelib.rot_z_slides" in r.output and "sign" not in r.output
@@ -234,7 +235,7 @@ def test_the_sdk_pivot_in_the_frames_and_the_frames_pivot_in_the_sdk_formula_are
 
     def lift_height(angle):
         return 21 + 66 * math.sin(angle)
-    results = runner.grade_in_process(SPEC, {"lift_attach_in_cor": lift_attach_in_cor, "lift_height": lift_height})
+    results = grade_in_process(SPEC, {"lift_attach_in_cor": lift_attach_in_cor, "lift_height": lift_height})
     assert results["lift_attach_in_cor"].mistake == "shoulder at 45 mm"
     assert results["lift_height"].mistake == "pivot at 21 mm"
 
@@ -249,7 +250,7 @@ def test_four_bar_sign_and_camera_offsets_are_named():
     def camera_in_base(head):
         return (dh_matrix(35, 0, -10, math.pi / 2) @ rot_z(head) @ dh_matrix(0, -math.pi / 2, 15, -math.pi / 2)
                 @ dh_matrix(7.5, -math.pi / 2, 0, 0))
-    results = runner.grade_in_process(SPEC, {"lift_attach_in_cor": lift_attach_in_cor, "camera_in_base": camera_in_base})
+    results = grade_in_process(SPEC, {"lift_attach_in_cor": lift_attach_in_cor, "camera_in_base": camera_in_base})
     assert results["lift_attach_in_cor"].mistake == "four-bar the wrong way"
     assert results["camera_in_base"].mistake == "camera offsets swapped"
 

@@ -21,7 +21,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
-from autograder import launcher as sandbox, specs  # noqa: E402
+from autograder import launcher, specs  # noqa: E402
 from autograder.selfcheck import grade_in_process  # noqa: E402
 from autograder.specs.ex05 import answers as answers5, public as public5  # noqa: E402
 from autograder.specs.ex07 import answers as answers7, public as public7  # noqa: E402
@@ -390,7 +390,7 @@ def test_ex07_answers_that_ignore_their_input_earn_nothing(name, constant):
 def test_statements_give_the_graders_cell_budget_and_allow_top_level_calls(notebook):
     text = "\n".join(c.source for c in nbformat.read(ROOT / "exercises" / notebook, 4).cells
                      if c.cell_type == "markdown")
-    budget = f"{sandbox.Limits().load_seconds:g} s of CPU"
+    budget = f"{launcher.Limits().load_seconds:g} s of CPU"
     pictures = text.count("### Picture (not graded)")
     assert pictures >= 2 and text.count(budget) >= pictures + 1
     assert "don't call them" not in text and "Top-level code that *calls* them" in text

@@ -81,7 +81,7 @@ def test_blank_exercise_scores_zero(blank_reports, name):
     assert report["score"] == 0
     # the blank functions exist and raise NotImplementedError: the feedback says so
     for t in report["tests"]:
-        assert "NotImplementedError" in t["output"] or SANDBOX_SYMPY in t["output"], t
+        assert "NotImplementedError" in t["output"], t
 
 
 # ----------------------------------------------------------------------------- known mistakes
