@@ -258,11 +258,6 @@ class Graded:
         named = ((self.compare_with,) if self.compare_with else ()) + tuple(self.off_limits)
         self.off_limits = tuple(dict.fromkeys(named))
 
-    @property
-    def reference(self) -> str:
-        """Deprecated: ``compare_with``, else the first off-limits name (for callers not yet updated)."""
-        return self.compare_with or (self.off_limits[0] if self.off_limits else "")
-
     def describe_expected(self, args, expected) -> str:
         """The feedback's text of the expected outcome of ``args`` (:attr:`expected_text`, else the value)."""
         if self.expected_text is not None and not isinstance(expected, Raised):
@@ -605,7 +600,6 @@ def symbolic_expected_text(points_at: Callable) -> Callable:
         return (f"at {len(points)} points, the first {_point_text(points[0])}: {short(exp[0])}"
                 if len(points) and len(exp) else short(expected))
     return text
-
 
 
 def numbers_at_points(fn, points_at: Callable) -> Callable:
