@@ -87,6 +87,13 @@ class Limits:
         RLIMIT_NOFILE.
     scratch_bytes : int
         Size of the scratch directory under bubblewrap (a tmpfs of its own).
+    submission_seconds, submission_cpu_seconds : float
+        Wall-clock and CPU budget of one whole submission.  Each graded
+        function's worker runs the cells again, so without it a submission
+        whose cells idle or compute near their cap would cost that once per
+        function (four cells that sleep 25 s: ex01's seven workers, 700 s).
+        Past it the functions not yet graded are not graded, each saying why;
+        both end well inside Gradescope's 10-minute default limit.
     """
 
     load_seconds: float = 10.0
@@ -97,6 +104,8 @@ class Limits:
     file_bytes: int = 4 * 2**20
     open_files: int = 64
     scratch_bytes: int = 64 * 2**20
+    submission_seconds: float = 300.0
+    submission_cpu_seconds: float = 150.0
 
     @property
     def cpu_seconds(self) -> int:
@@ -387,11 +396,14 @@ class Child:
     mode: str
     uid: int | None
 
-    def run(self, k: int, skip=(), quiet: bool = False) -> None:
-        """Ask the harness to fork the worker of function ``k``."""
+    def run(self, k: int, skip=(), quiet: bool = False, cpu_left: float | None = None) -> None:
+        """Ask the harness to fork the worker of function ``k`` (``cpu_left``: the submission's CPU still unspent)."""
         import json
 
-        line = json.dumps({"run": k, "skip": list(skip), "quiet": quiet}).encode() + b"\n"
+        command = {"run": k, "skip": list(skip), "quiet": quiet}
+        if cpu_left is not None:
+            command["cpu_left"] = round(max(float(cpu_left), 0.0), 3)
+        line = json.dumps(command).encode() + b"\n"
         os.write(self.commands, line)
 
     def kill(self) -> None:

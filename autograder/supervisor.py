@@ -84,6 +84,36 @@ class LineReader:
         self.selector.close()
 
 
+class Budget:
+    """What is left of one submission's wall-clock and CPU budget (``Limits.submission_*``).
+
+    Every worker's time comes out of it: its CPU as the harness reports it,
+    the wall clock as it passes.  A worker's read deadlines never reach past
+    the submission's end, and its CPU limit never past what is left.
+    """
+
+    def __init__(self, limits, clock=time.monotonic):
+        self.clock = clock
+        self.wall_end = clock() + limits.submission_seconds
+        self.cpu_left = float(limits.submission_cpu_seconds)
+        self.limits = limits
+
+    def spend_cpu(self, seconds: float) -> None:
+        self.cpu_left -= max(float(seconds), 0.0)
+
+    def spent(self) -> bool:
+        return self.clock() >= self.wall_end or self.cpu_left <= 0
+
+    def deadline(self, deadline: float) -> float:
+        return min(deadline, self.wall_end)
+
+    def why(self) -> str:
+        lim = self.limits
+        return (f"not graded: the submission used up its time budget ({lim.submission_seconds:g} s, "
+                f"{lim.submission_cpu_seconds:g} s of CPU, for everything); its cells run again for each "
+                f"graded function, so cells that take long cost that time once per function")
+
+
 @dataclass
 class RunInfo:
     """What one submission's run says beyond its case results."""
@@ -197,8 +227,9 @@ def _store_case(case_results, ev, defined) -> bool:
 class _Worker:
     """Reading one function's channel: its ``loaded`` line, its cases, ``budget``, ``done``."""
 
-    def __init__(self, child, k, case_results, limits):
+    def __init__(self, child, k, case_results, limits, budget):
         self.reader = LineReader(child.channels[k])
+        self.budget = budget
         self.cases = case_results
         self.limits = limits
         self.loaded = None
@@ -211,27 +242,28 @@ class _Worker:
         self.unit_line = None
 
     def read(self) -> str:
-        """Read until the channel closes: ``"closed"`` or ``"timeout"`` (the worker blew its wall cap)."""
+        """Read until the channel closes: ``"closed"``, ``"timeout"`` (the worker blew its wall cap),
+        ``"flood"`` or ``"budget"`` (the submission's wall-clock budget ran out)."""
         lim = self.limits
         cell_wall = lim.wall_factor * lim.load_seconds + 5
-        deadline = time.monotonic() + cell_wall
+        deadline = self.budget.deadline(time.monotonic() + cell_wall)
         while True:
             ev = self.reader.next(deadline)
             if ev == "eof":
                 return "flood" if self.reader.total > MAX_CHANNEL_BYTES else "closed"
             if ev == "timeout":
-                return "timeout"
+                return "budget" if self.budget.spent() else "timeout"
             kind = ev.get("event")
             if kind == "walled" and not self.walled and self.unit is None and self.loaded is None:
                 self.walled = True
             elif kind == "unit" and self.loaded is None and isinstance(ev.get("id"), str):
                 self.unit = ev["id"][:20]
                 self.unit_line = ev.get("line") if type(ev.get("line")) is int else None
-                deadline = time.monotonic() + cell_wall
+                deadline = self.budget.deadline(time.monotonic() + cell_wall)
             elif kind == "loaded" and self.loaded is None:
                 self.loaded = ev
                 self.defined = ev.get("defined") is True
-                deadline = time.monotonic() + lim.wall_factor * lim.function_seconds + 5
+                deadline = self.budget.deadline(time.monotonic() + lim.wall_factor * lim.function_seconds + 5)
             elif kind == "case" and self.loaded is not None and not self.finished:
                 if not _store_case(self.cases, ev, self.defined):
                     self.ignored += 1
@@ -271,8 +303,12 @@ def run(spec, sub, cases, limits, mode, results) -> RunInfo:
     remaining = [g.name for g in spec.functions]
     skip: list = []
     printed = False
+    budget = Budget(limits)
     for _attempt in range(2 * len(remaining) + 2):
         if not remaining:
+            break
+        if budget.spent():
+            remaining = _out_of_budget(remaining, results, budget, info)
             break
         uid = launcher.child_uid()
         scratch = launcher.new_scratch(uid)
@@ -285,7 +321,7 @@ def run(spec, sub, cases, limits, mode, results) -> RunInfo:
             raise
         control = LineReader(child.control)
         try:
-            remaining = _drive(child, control, remaining, results, limits, info, skip, printed)
+            remaining = _drive(child, control, remaining, results, limits, info, skip, printed, budget)
             printed = True
         finally:
             child.close()
@@ -303,7 +339,15 @@ def run(spec, sub, cases, limits, mode, results) -> RunInfo:
     return info
 
 
-def _drive(child, control, remaining, results, limits, info, skip, printed) -> list:
+def _out_of_budget(names, results, budget, info) -> list:
+    """Give the functions not yet graded the budget's reason, once noted; nothing is left to grade."""
+    for name in names:
+        fail_missing(results[name], budget.why())
+    info.notes.append(f"the submission's time budget ran out; not graded: {', '.join(names)}")
+    return []
+
+
+def _drive(child, control, remaining, results, limits, info, skip, printed, budget) -> list:
     """Grade ``remaining`` in one sandbox; return the functions still to grade in a fresh one."""
     ready = control.next(time.monotonic() + START_SECONDS)
     if not isinstance(ready, dict) or ready.get("event") != "ready":
@@ -316,13 +360,21 @@ def _drive(child, control, remaining, results, limits, info, skip, printed) -> l
     walls = ready.get("walls") if isinstance(ready.get("walls"), dict) else {}
     info.walls = info.walls or walls
     for k, name in enumerate(remaining):
-        child.run(k, skip, quiet=printed or k > 0)
-        worker = _Worker(child, k, results[name], limits)
+        if budget.spent():
+            child.kill()
+            return _out_of_budget(remaining[k:], results, budget, info)
+        child.run(k, skip, quiet=printed or k > 0, cpu_left=budget.cpu_left)
+        worker = _Worker(child, k, results[name], limits, budget)
         try:
             how = worker.read()
         finally:
             worker.close()
         status, cpu = _await_exit(control, k, time.monotonic() + 10) if how == "closed" else (None, 0.0)
+        budget.spend_cpu(cpu)
+        if how == "budget" or how == "closed" and worker.loaded is None and budget.spent():
+            # the submission's time ran out during this worker: it and the rest are not graded
+            child.kill()
+            return _out_of_budget(remaining[k:], results, budget, info)
         if how == "closed" and worker.loaded is None and worker.unit is not None and worker.unit not in skip \
                 and _cpu_killed(status, cpu, limits):
             # the kernel stopped it in a cell that went on past its budget: a fresh sandbox skips
@@ -370,7 +422,7 @@ def _drive(child, control, remaining, results, limits, info, skip, printed) -> l
             fail_missing(results[name], f"ran past its CPU budget ({limits.function_seconds:g} s for all "
                                          f"its cases) and was stopped")
         elif not worker.finished:
-            fail_missing(results[name], _exit_reason(status, limits))
+            fail_missing(results[name], budget.why() if budget.spent() else _exit_reason(status, limits))
         else:
             fail_missing(results[name], "no answer for this case")
     return []

@@ -331,6 +331,9 @@ def worker(request, k, channel, walls, read_roots, protected, command) -> None:
     _setrlimit, _RLIMIT_CPU = resource.setrlimit, resource.RLIMIT_CPU
     _cpu_used = lambda: sum(os.times()[:2])  # noqa: E731 - this process's user + system time
     cpu = int(limits["cpu_seconds"])
+    left = command.get("cpu_left")
+    if type(left) in (int, float) and left >= 0:   # what the submission has left of its CPU budget
+        cpu = max(1, min(cpu, int(left) + 1))
     resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 1))
     _hard_cpu[0] = cpu + 1
     if uid is not None:
