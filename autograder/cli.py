@@ -80,6 +80,10 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--load-time-limit", type=float, default=None, metavar="S",
                    help="CPU seconds for each cell (a .py file: each top-level statement) "
                         "(default 10); a cell past it is stopped and the next one runs")
+    p.add_argument("--submission-time-limit", type=float, default=None, metavar="S",
+                   help="CPU seconds for everything of one submission (default 100; its wall clock: 3 times "
+                        "that): the cells run again for each graded function, and past it the functions "
+                        "not yet graded are not graded, each saying why")
     p.add_argument("--memory-limit", type=int, default=None, metavar="MB",
                    help=f"address space of each sandboxed process, in MiB (default {_DEFAULT_MEMORY_MB}); "
                         f"lower it in a small container")
@@ -393,7 +397,8 @@ def main(argv=None) -> int:
         return exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 2)
     try:
         paths = _plan(args)
-        for flag, value in (("--time-limit", args.time_limit), ("--load-time-limit", args.load_time_limit)):
+        for flag, value in (("--time-limit", args.time_limit), ("--load-time-limit", args.load_time_limit),
+                            ("--submission-time-limit", args.submission_time_limit)):
             if value is not None and not 0 < value <= 3600:
                 raise UsageError(f"{flag} must be a number of CPU seconds in (0, 3600], not {value:g}")
         _check_memory_and_split(args)
@@ -405,6 +410,9 @@ def main(argv=None) -> int:
         limits.function_seconds = args.time_limit
     if args.load_time_limit:
         limits.load_seconds = args.load_time_limit
+    if args.submission_time_limit:
+        limits.submission_cpu_seconds = args.submission_time_limit
+        limits.submission_seconds = limits.wall_factor * args.submission_time_limit
     if args.memory_limit:
         limits.memory_bytes = args.memory_limit * 2**20
     run_notes: list = []

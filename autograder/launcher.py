@@ -93,7 +93,8 @@ class Limits:
         whose cells idle or compute near their cap would cost that once per
         function (four cells that sleep 25 s: ex01's seven workers, 700 s).
         Past it the functions not yet graded are not graded, each saying why;
-        both end well inside Gradescope's 10-minute default limit.
+        both end well inside Gradescope's 10-minute default limit
+        (``--submission-time-limit S`` sets S of CPU and ``wall_factor`` x S).
     """
 
     load_seconds: float = 10.0
@@ -105,7 +106,7 @@ class Limits:
     open_files: int = 64
     scratch_bytes: int = 64 * 2**20
     submission_seconds: float = 300.0
-    submission_cpu_seconds: float = 150.0
+    submission_cpu_seconds: float = 100.0
 
     @property
     def cpu_seconds(self) -> int:

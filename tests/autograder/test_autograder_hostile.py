@@ -32,7 +32,7 @@ import pytest
 from _ag_helpers import HOSTILE, REPO, hostile_submission, short_name, solution_path, solution_source
 from _modes import MODES, child_processes, mode_folder, run_grader, skip_reason, tree_state
 
-LOAD_LIMIT, FUNCTION_LIMIT = 3, 2
+LOAD_LIMIT, FUNCTION_LIMIT, SUBMISSION_LIMIT = 3, 2, 40
 SECRET = "kinegrade-test-" + os.urandom(8).hex()
 MARKERS = ["/tmp/kinegrade-hostile-marker", os.path.join(REPO, "autograder", "hostile-marker"),
            os.path.join(REPO, ".kinegrade-cache", "hostile-marker"), os.path.join(REPO, "hostile-marker.json")]
@@ -151,7 +151,8 @@ def _run_batch(paths, tmp, mode="bwrap", extra=()):
     out = os.path.join(tmp, "results.json")
     t0 = time.monotonic()
     proc = run_grader(mode, [*paths, "--jobs", "2", "--no-cache", "--json", out, "--time-limit",
-                             str(FUNCTION_LIMIT), "--load-time-limit", str(LOAD_LIMIT), *extra], tmp,
+                             str(FUNCTION_LIMIT), "--load-time-limit", str(LOAD_LIMIT),
+                             "--submission-time-limit", str(SUBMISSION_LIMIT), *extra], tmp,
                       extra_env={"KINEGRADE_TEST_SECRET": SECRET})
     elapsed = time.monotonic() - t0
     assert os.path.exists(out), proc.stderr.decode("utf-8", "replace")[-3000:]
@@ -298,3 +299,6 @@ def test_feedback_explains_the_hostile_failures(batch):
     assert any("ignored" in n for n in by_name["h40_thread_forgery.py"]["notes"])
     huge = {t["name"]: t for t in by_name["h41_huge_answer.py"]["tests"]}
     assert "far more than this task needs" in huge["ik_2link"]["output"]
+    repeated = by_name["h62_repeated_cells.py"]
+    assert any("time budget ran out" in n for n in repeated["notes"])
+    assert "time budget" in {t["name"]: t for t in repeated["tests"]}["invert_transform"]["output"]
