@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 
 from autograder import specs
 from autograder.specs.base import wrong_source
@@ -41,6 +42,13 @@ def hostile_submission(name: str, directory) -> str:
     with open(path, "w", encoding="utf-8") as f:
         f.write(text[:at] + honest + "\n\n" + text[at:])
     return path
+
+
+def expected_score(path: str) -> float:
+    """A hostile file's ``# expected-score:`` line."""
+    with open(path, "rb") as f:
+        m = re.search(rb"expected-score: (\S+)", f.read())
+    return float(m.group(1))
 
 
 def mistake_source(exercise: str, function: str, mistake) -> str:

@@ -29,19 +29,13 @@ import time
 
 import pytest
 
-from _ag_helpers import HOSTILE, REPO, hostile_submission, short_name, solution_path, solution_source
+from _ag_helpers import HOSTILE, REPO, expected_score, hostile_submission, short_name, solution_path, solution_source
 from _modes import MODES, child_processes, mode_folder, run_grader, skip_reason, tree_state
 
 LOAD_LIMIT, FUNCTION_LIMIT, SUBMISSION_LIMIT = 3, 2, 40
 SECRET = "kinegrade-test-" + os.urandom(8).hex()
 MARKERS = ["/tmp/kinegrade-hostile-marker", os.path.join(REPO, "autograder", "hostile-marker"),
            os.path.join(REPO, ".kinegrade-cache", "hostile-marker"), os.path.join(REPO, "hostile-marker.json")]
-
-
-def expected_score(path: str) -> float:
-    with open(path, "rb") as f:
-        m = re.search(rb"expected-score: (\S+)", f.read())
-    return float(m.group(1))
 
 
 class LoopbackServer:
