@@ -10,7 +10,7 @@ walls instead of one.  Once installed it cannot be removed.
 What it refuses: new processes of any kind (the worker was forked before any
 student code ran, so no fork is ever the harness's own), signals to other
 processes, sockets other than local pairs, ``ctypes``, the ``gc`` walkers,
-raising rlimits, replacing a function's code, links, sqlite, writes outside
+raising rlimits, replacing a function's code (or reading the code of one the grader spies on), links, sqlite, writes outside
 the scratch directory, reading outside the Python installation and system
 directories, changing directory outside the scratch directory, opening any
 directory as a file descriptor, and relative paths with ``..`` (together the
@@ -94,6 +94,12 @@ def make_audit_hook(scratch: str, protected: tuple, read_roots: tuple = ()):
         except OSError:
             pass
     protected_ids = frozenset(protected_ids)
+    # the spies' forwarders hold the untouched originals as constants of their code (codeswap):
+    # reading that code is the one normal route back to them.  __closure__, cell_contents and a
+    # frame's f_locals raise no audit event (codeswap keeps nothing there); gc's walkers are denied.
+    from . import codeswap
+
+    watched, id_ = frozenset(codeswap.WATCHED), id
     scratch_root = scratch.rstrip("/") or "/"
     readable = tuple(r.rstrip("/") for r in read_roots)
     readable_files = frozenset(_SYSTEM_FILES)
@@ -245,6 +251,9 @@ def make_audit_hook(scratch: str, protected: tuple, read_roots: tuple = ()):
                 raise permission_error("network sockets are not allowed while grading")
         elif event == "object.__setattr__" and len_(args) > 1 and args[1] in ("__code__", "cell_contents"):
             raise permission_error("replacing a function's code is not allowed while grading")
+        elif event == "object.__getattr__" and len_(args) > 1 and args[1] == "__code__" and id_(args[0]) in watched:
+            raise permission_error("reading the code of a library function the grader watches (a ruled-out "
+                                   "call such as np.linalg.inv) is not allowed while grading")
 
     return hook
 

@@ -12,26 +12,59 @@ from __future__ import annotations
 import sys
 import types
 
-__all__ = ["ReferenceOffLimits", "USED", "Spies", "forwarding_code", "install_tripwires", "install_spies",
-           "python_function"]
+__all__ = ["ReferenceOffLimits", "USED", "WATCHED", "Spies", "forwarding_code", "install_tripwires",
+           "install_spies", "python_function"]
 
 #: The tripwired names called since the harness last cleared it.
 USED: set = set()
 #: Source files of the tripwired functions (the audit hook refuses to open them).
 ORIGIN_FILES: set = set()
+#: ``{id: object}`` of every function whose code holds what a spy forwards to (the spied functions,
+#: the stand-ins of compiled routines): the audit hook refuses to read their ``__code__``.
+WATCHED: dict = {}
+
+# Placeholders a forwarder's source names and its code object's constants replace: what the
+# forwarder calls is a constant of its code, never a module global (a student can rebind a global,
+# ``np.linalg._linalg.__kinegrade_spy__ = ...``) and never a global holding the original (the
+# untouched ``inv`` that a student could call).
+_RECORD = "\x00kinegrade:record"
+_ORIGINAL = "\x00kinegrade:original"
+
+#: The compiled routines under numpy's general inverses (gufuncs and LAPACK calls): spying on the
+#: Python function alone leaves them callable as ``numpy.linalg._umath_linalg.inv(T)``.  Their module
+#: attribute is replaced by a spy (a ufunc cannot be changed in place), so numpy's own Python
+#: functions, which look them up there at each call, go through it too.  ``pinv`` has none: under
+#: it is the SVD, which is ``np.linalg.svd`` itself, allowed.
+LOWER_LEVEL = {
+    "numpy.linalg.inv": (("numpy.linalg._umath_linalg", "inv"),),
+    "numpy.linalg.solve": (("numpy.linalg._umath_linalg", "solve"), ("numpy.linalg._umath_linalg", "solve1")),
+    "numpy.linalg.lstsq": (("numpy.linalg._umath_linalg", "lstsq"), ("numpy.linalg.lapack_lite", "dgelsd"),
+                           ("numpy.linalg.lapack_lite", "zgelsd")),
+}
 
 
 class ReferenceOffLimits(BaseException):
     """Raised by a kinelib function that the exercise asks the student to write."""
 
 
-def forwarding_code(call: str, n_free: int, label: str):
+def _with_constants(code, constants: dict):
+    """``code`` (and the code objects inside it) with each placeholder constant replaced by its object."""
+    consts = tuple(_with_constants(c, constants) if isinstance(c, types.CodeType)
+                   else constants.get(c, c) if type(c) is str else c for c in code.co_consts)
+    return code.replace(co_consts=consts)
+
+
+def forwarding_code(call: str, n_free: int, label: str, constants: dict | None = None):
     """A code object whose function returns ``call`` (an expression over ``args``, ``kwargs``).
 
     It has ``n_free`` free variables, so it can replace the ``__code__`` of any
     function, closures included: the function object (and every name bound to
-    it) stays the same, only its behaviour changes.
+    it) stays the same, only its behaviour changes.  ``constants`` maps string
+    literals of ``call`` to the objects the code holds in their place (called
+    as ``"placeholder"(...)``): reaching them takes reading ``__code__``.
     """
+    import warnings
+
     free = [f"_free{k}" for k in range(n_free)]
     lines = ["def _outer():"] + [f"    {v} = None" for v in free]
     lines += ["    def _forward(*args, **kwargs):"]
@@ -39,8 +72,11 @@ def forwarding_code(call: str, n_free: int, label: str):
         lines += [f"        ({', '.join(free)},)"]
     lines += [f"        return {call}", "    return _forward"]
     namespace: dict = {}
-    exec(compile("\n".join(lines), label, "exec"), namespace)
-    return namespace["_outer"]().__code__
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", SyntaxWarning)     # "'str' object is not callable": a placeholder
+        exec(compile("\n".join(lines), label, "exec"), namespace)
+    code = namespace["_outer"]().__code__
+    return _with_constants(code, constants) if constants else code
 
 
 def _tripwire(name, args, kwargs):
@@ -66,9 +102,8 @@ def install_tripwires(dotted_names) -> list:
             continue
         if isinstance(fn, types.FunctionType):
             ORIGIN_FILES.add(fn.__code__.co_filename)
-            fn.__globals__["__kinegrade_tripwire__"] = _tripwire
-            fn.__code__ = forwarding_code(f"__kinegrade_tripwire__({dotted!r}, args, kwargs)",
-                                          len(fn.__code__.co_freevars), "<kinegrade tripwire>")
+            fn.__code__ = forwarding_code(f"{_RECORD!r}({dotted!r}, args, kwargs)", len(fn.__code__.co_freevars),
+                                          "<kinegrade tripwire>", {_RECORD: _tripwire})
         else:
             def stand_in(*args, _name=dotted, **kwargs):
                 return _tripwire(_name, args, kwargs)
@@ -110,42 +145,83 @@ def python_function(dotted: str, import_missing: bool = True):
     return None
 
 
-def _spy(name, original, args, kwargs):
+def _record(name):
     USED.add(name)
-    return original(*args, **kwargs)
 
 
-def _spy_on(fn, dotted: str, k: int) -> str:
+def _spy_code(dotted: str, original, n_free: int):
+    """A forwarder that records ``dotted`` and calls ``original``; both are constants of its code.
+
+    The original is held nowhere else: not in a module global, not in a
+    closure cell (``__closure__`` and ``cell_contents`` raise no audit event),
+    not in a local of any frame.  Reading it back takes the forwarder's
+    ``__code__``, which the audit hook refuses for every function in
+    :data:`WATCHED`; a frame's ``f_code`` (from a callback run inside the
+    spied call) and the ``gc`` walkers are the same kind of introspection: the
+    walkers are refused, frames are out of scope here.
+    """
+    call = f"({_RECORD!r}({dotted!r}), {_ORIGINAL!r}(*args, **kwargs))[1]"
+    return forwarding_code(call, n_free, "<kinegrade spy>", {_RECORD: _record, _ORIGINAL: original})
+
+
+def _spy_on(fn, dotted: str):
     """Swap ``fn``'s code for a forwarder that records ``dotted`` in :data:`USED` and calls the original.
 
-    Returns the name of the module global that holds the original (``k`` keeps
-    it apart from the other spies'), so that two names of one function chain.
+    The original is a copy of ``fn`` with its old code, held as a constant of
+    the forwarder's code (:func:`_spy_code`); two names of one function chain
+    (each forwarder calls the one before it).
     """
     original = types.FunctionType(fn.__code__, fn.__globals__, fn.__name__, fn.__defaults__, fn.__closure__)
     original.__kwdefaults__ = fn.__kwdefaults__
-    holder = f"__kinegrade_spy_{k}_{fn.__name__}__"
-    fn.__globals__["__kinegrade_spy__"] = _spy
-    fn.__globals__[holder] = original
-    fn.__code__ = forwarding_code(f"__kinegrade_spy__({dotted!r}, {holder}, args, kwargs)",
-                                  len(fn.__code__.co_freevars), "<kinegrade spy>")
-    return holder
+    fn.__code__ = _spy_code(dotted, original, len(fn.__code__.co_freevars))
+    WATCHED[id(fn)] = fn
+    WATCHED[id(original)] = original
+
+
+def _spy_on_routine(module_name: str, attr: str, dotted: str):
+    """Replace ``module.attr`` (a compiled routine) by a forwarder recording ``dotted``; ``(module, old)`` or None."""
+    module = sys.modules.get(module_name)
+    routine = getattr(module, attr, None)
+    if routine is None:
+        return None
+    stand_in = types.FunctionType(_spy_code(dotted, routine, 0), {}, attr)
+    stand_in.__qualname__ = attr
+    stand_in.__doc__ = getattr(routine, "__doc__", None)
+    setattr(module, attr, stand_in)
+    WATCHED[id(stand_in)] = stand_in
+    return module, routine
+
+
+def _spy_everything(dotted: str, import_missing: bool) -> list:
+    """Spy on ``dotted`` and the compiled routines under it; ``[(undo kind, ...)]`` for :class:`Spies`."""
+    swaps = []
+    fn = python_function(dotted, import_missing=import_missing)
+    if fn is not None:
+        code = fn.__code__
+        try:
+            _spy_on(fn, dotted)
+        except ValueError:     # its code cannot be replaced: not spied on
+            pass
+        else:
+            swaps.append(("code", fn, code))
+    for module_name, attr in LOWER_LEVEL.get(dotted, ()):
+        done = _spy_on_routine(module_name, attr, dotted)
+        if done is not None:
+            swaps.append(("attr", done[0], attr, done[1]))
+    return swaps
 
 
 def install_spies(dotted_names) -> list:
     """Record every call of these library functions in :data:`USED`; they still work.
 
     For the calls a task rules out (``Graded.forbidden_calls``): judged by what
-    runs while the graded function runs, never by a name in the source.  Only
-    modules already imported are touched.  In the harness, for good.
+    runs while the graded function runs, never by a name in the source.  A
+    module not yet imported is imported when it is installed (so that sympy
+    imported later by the student, under a name built at run time, is spied
+    on too); scipy, say, when it is not installed, is skipped.  In the
+    harness, for good.
     """
-    done = []
-    for dotted in dotted_names:
-        fn = python_function(dotted, import_missing=False)
-        if fn is None:
-            continue
-        _spy_on(fn, dotted, len(done))
-        done.append(dotted)
-    return done
+    return [dotted for dotted in dotted_names if _spy_everything(dotted, import_missing=True)]
 
 
 class Spies:
@@ -154,8 +230,8 @@ class Spies:
     The same spies as :func:`install_spies` (modules imported as needed), on
     for the block only: :data:`USED` is cleared when it starts and is what the
     ``with`` gives, and on leaving every function gets its own code back and
-    its module loses the spies' globals, so the kernel is left as it was
-    found.  A courtesy warning for an honest student, not a defence: the
+    every compiled routine its module attribute, so the kernel is left as it
+    was found.  A courtesy warning for an honest student, not a defence: the
     sandbox is the defence.
     """
 
@@ -164,17 +240,10 @@ class Spies:
         self.swapped: list = []
 
     def __enter__(self) -> set:
+        self.watched = dict(WATCHED)
         try:
             for dotted in self.names:
-                fn = python_function(dotted)
-                if fn is None:
-                    continue
-                had_spy, code = "__kinegrade_spy__" in fn.__globals__, fn.__code__
-                try:
-                    holder = _spy_on(fn, dotted, len(self.swapped))
-                except ValueError:     # its code cannot be replaced: not spied on
-                    continue
-                self.swapped.append((fn, code, holder, had_spy))
+                self.swapped += _spy_everything(dotted, import_missing=True)
         except BaseException:
             self.__exit__()
             raise
@@ -182,10 +251,12 @@ class Spies:
         return USED
 
     def __exit__(self, *exc) -> bool:
-        for fn, code, holder, had_spy in reversed(self.swapped):
-            fn.__code__ = code
-            fn.__globals__.pop(holder, None)
-            if not had_spy:
-                fn.__globals__.pop("__kinegrade_spy__", None)
+        for swap in reversed(self.swapped):
+            if swap[0] == "code":
+                swap[1].__code__ = swap[2]
+            else:
+                setattr(swap[1], swap[2], swap[3])
         self.swapped.clear()
+        WATCHED.clear()
+        WATCHED.update(self.watched)
         return False

@@ -49,6 +49,7 @@ __all__ = [
     "WrongVersions", "FromWrong", "join_mistakes", "wrong_source", "numbers_at_points", "random_rotation",
     "random_pose", "compare_allclose", "compare_pose", "same_allclose", "wrap_angle", "short",
     "compare_symbolic", "symbolic_expected_text", "numeric_function_on_symbol", "FLOAT_ON_SYMBOL",
+    "GENERAL_INVERSES", "general_inverses",
 ]
 
 #: Tolerances used by the comparisons (stated in the feedback and the README).
@@ -233,6 +234,12 @@ class Graded:
         "expected:" line says, for a judge that does not compare against the
         value itself (ex05's IK answers are judged by forward kinematics, ex07's
         ``ik_lm`` by the distance to the target).  Default: the value, short.
+    allowed_equivalents : dict, optional
+        ``{dotted kinelib name: why}``: kinelib functions that return this
+        function's value (on the public cases, with simple adaptations of the
+        arguments) and stay allowed, each with the reason.
+        ``tests/autograder/test_shortcuts.py`` finds every such function
+        itself and asks that each is in ``off_limits`` or here.
     """
 
     name: str
@@ -250,6 +257,7 @@ class Graded:
     context: Callable | None = None
     max_elements: int | None = None
     expected_text: Callable | None = None
+    allowed_equivalents: dict = field(default_factory=dict)
 
     def __post_init__(self):
         if self.compare_with is None and self.expected is None:
@@ -375,6 +383,33 @@ def resolve(dotted: str):
     module_name, _, attr = dotted.rpartition(".")
     module = importlib.import_module(module_name)
     return getattr(module, attr)
+
+
+# --------------------------------------------------------------------------- ruled-out calls
+
+#: Every library call that inverts a general matrix or solves a general linear system, for the
+#: graded functions whose point is an inverse built from structure (``forbidden_calls``, through
+#: :func:`general_inverses`).  numpy's other routes to them (``np.matrix(T).I``,
+#: ``matrix_power(T, -1)``, ``tensorinv``, ``cond``, the gufuncs ``numpy.linalg._umath_linalg.inv``
+#: / ``solve`` / ``lstsq``) run ``inv``, ``solve`` or ``lstsq`` and are seen as those (the
+#: sandbox's spies, ``child/codeswap.py``).  scipy's are spied on only where scipy is installed.
+GENERAL_INVERSES = (
+    "numpy.linalg.inv", "numpy.linalg.pinv", "numpy.linalg.solve", "numpy.linalg.lstsq",
+    "numpy.linalg.tensorinv", "numpy.linalg.tensorsolve",
+    "scipy.linalg.inv", "scipy.linalg.pinv", "scipy.linalg.pinvh", "scipy.linalg.solve", "scipy.linalg.lstsq",
+    "scipy.linalg.lu_solve", "scipy.linalg.cho_solve", "scipy.linalg.solve_triangular",
+    "scipy.linalg.solve_banded", "scipy.linalg.solveh_banded", "scipy.sparse.linalg.inv",
+    "scipy.sparse.linalg.spsolve",
+    *(f"sympy.matrices.matrixbase.MatrixBase.{name}" for name in (
+        "inv", "inverse_ADJ", "inverse_LU", "inverse_GE", "inverse_CH", "inverse_LDL", "inverse_QR",
+        "inverse_BLOCK", "pinv", "solve", "LUsolve", "gauss_jordan_solve", "cholesky_solve", "LDLsolve",
+        "QRsolve", "pinv_solve", "solve_least_squares", "upper_triangular_solve", "lower_triangular_solve")),
+)
+
+
+def general_inverses(why: str) -> dict:
+    """``forbidden_calls`` ruling out every call of :data:`GENERAL_INVERSES`, each for the reason ``why``."""
+    return {name: why for name in GENERAL_INVERSES}
 
 
 # --------------------------------------------------------------------------- comparisons

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..base import Outcome, Raised, compare_allclose, returns_instead_of_raising
+from ..base import Outcome, Raised, compare_allclose, general_inverses, returns_instead_of_raising
 
 # ----------------------------------------------------------------------------- the public cases
 
@@ -35,10 +35,17 @@ def compare_cartesian(args, expected, got):
     return compare_allclose(args, expected, got)
 
 
-#: invert_transform builds the rigid inverse: a general inverse is ruled out.
-GENERAL_INVERSES = {name: "a general matrix inverse; build the rigid inverse [[Rᵀ, −Rᵀ·t], [0, 1]]"
-                    for name in ("numpy.linalg.inv", "numpy.linalg.pinv", "numpy.linalg.tensorinv",
-                                 "sympy.matrices.matrixbase.MatrixBase.inv")}
+#: invert_transform builds the rigid inverse: every general inverse is ruled out (``base.GENERAL_INVERSES``).
+GENERAL_INVERSES = general_inverses("a general matrix inverse; build the rigid inverse [[Rᵀ, −Rᵀ·t], [0, 1]]")
+
+#: kinelib's functions that return one of this exercise's matrices when given the right arguments
+#: (``general_xy(θ)`` is RotZ(θ), ``general_xy(0, dx, dy, dz)`` a translation,
+#: ``orientation.matrix_from_axis_angle((0, 0, 1), θ)`` RotZ's 3x3 block, ``dh_matrix(0, θ, 0, 0)``
+#: RotZ(θ); found by tests/autograder/test_shortcuts.py): off limits in every function of the
+#: exercise, as kinelib's versions of the functions themselves are.
+EQUIVALENTS = ("kinelib.general_xy", "kinelib.dh_matrix", "kinelib.orientation.matrix_from_axis_angle",
+               "kinelib.orientation.matrix_from_rotation_vector", "kinelib.orientation.matrix_from_rpy",
+               "kinelib.rotate_about")
 
 # ----------------------------------------------------------------------------- the hints, in the order they are tried
 

@@ -13,8 +13,8 @@ import zlib
 
 import numpy as np
 
-from ..base import FLOAT_ON_SYMBOL, Symbol, compare_symbolic, numeric_function_on_symbol, same_allclose, \
-    symbolic_expected_text
+from ..base import FLOAT_ON_SYMBOL, Symbol, compare_symbolic, general_inverses, numeric_function_on_symbol, \
+    same_allclose, symbolic_expected_text
 
 N_POINTS = 6
 
@@ -72,12 +72,10 @@ PUBLIC = {
 COMPARE = {name: compare_symbolic(points_at) for name, points_at in POINTS_AT.items()}
 EXPECTED_TEXT = {name: symbolic_expected_text(points_at) for name, points_at in POINTS_AT.items()}
 
-#: dh_inverse_sym uses the structure of a rigid transform: sympy's general inverses are ruled out.
-GENERAL_INVERSES = {f"sympy.matrices.matrixbase.MatrixBase.{name}":
-                    "a general inverse works but teaches nothing: use the structure of a rigid "
-                    "transform, [[Rᵀ, −Rᵀ·t], [0, 1]]"
-                    for name in ("inv", "inverse_ADJ", "inverse_LU", "inverse_GE", "inverse_CH",
-                                 "inverse_LDL", "inverse_QR", "inverse_BLOCK")}
+#: dh_inverse_sym uses the structure of a rigid transform: every general inverse is ruled out
+#: (``base.GENERAL_INVERSES``: sympy's inverses and solvers, numpy's and scipy's).
+GENERAL_INVERSES = general_inverses("a general inverse works but teaches nothing: use the structure of a rigid "
+                                    "transform, [[Rᵀ, −Rᵀ·t], [0, 1]]")
 
 # ----------------------------------------------------------------------------- detectors
 

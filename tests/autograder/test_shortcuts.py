@@ -1,0 +1,169 @@
+"""Shortcuts judged by behaviour: every route to a ruled-out answer loses the credit, honest code keeps it.
+
+Two kinds of shortcut.  A kinelib function that returns a graded value (``general_xy`` for ``rot_z``,
+``orientation.matrix_from_axis_angle((0, 0, 1), θ)``): the first test finds every such function
+itself, by calling each public kinelib function on each graded function's public cases (with a few
+simple adaptations of the arguments and the result), and asks that each one that matches is off
+limits (``Graded.off_limits``) or allowed with a reason (``Graded.allowed_equivalents``).  And a
+general inverse where the rigid inverse is the point (``base.GENERAL_INVERSES``): graded through
+the real grader, every route to numpy's untouched inverse (the module's globals, the dispatcher's
+``__wrapped__``, the gufunc under it, ``solve``, ``lstsq``, ``pinv``, ``np.matrix.I``,
+``matrix_power(T, -1)``) costs the credit with a sentence naming the call.
+"""
+
+from __future__ import annotations
+
+import importlib
+import inspect
+import pkgutil
+import warnings
+
+import numpy as np
+import pytest
+
+import kinelib
+from autograder import specs
+from autograder.child import wire
+from autograder.specs.base import Raised, resolve
+
+AXES = (("x", np.array([1.0, 0.0, 0.0])), ("y", np.array([0.0, 1.0, 0.0])), ("z", np.array([0.0, 0.0, 1.0])))
+FILLS = (("0", 0.0), ("1", 1.0)) + AXES
+#: Modules not walked, and why: they draw (figures, not values).
+NOT_WALKED = {"kinelib.display": "drawings: its functions return figures and axes, never a graded value"}
+
+
+def kinelib_functions() -> dict:
+    """``{dotted home name: function}`` of every public function defined in a kinelib module."""
+    out = {}
+    names = ["kinelib"] + [m.name for m in pkgutil.walk_packages(kinelib.__path__, "kinelib.")]
+    for name in names:
+        if name in NOT_WALKED or any(part.startswith("_") for part in name.split(".")):
+            continue
+        module = importlib.import_module(name)
+        for attr, obj in vars(module).items():
+            if not attr.startswith("_") and inspect.isfunction(obj) and obj.__module__ == name:
+                out[f"{name}.{attr}"] = obj
+    return out
+
+
+def _scalar(a) -> bool:
+    return isinstance(a, (int, float, np.floating)) and not isinstance(a, bool)
+
+
+def _positional(fn) -> int:
+    try:
+        params = inspect.signature(fn).parameters.values()
+    except (TypeError, ValueError):
+        return 0
+    return sum(p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD) for p in params)
+
+
+def argument_adaptations(args: tuple, n_positional: int):
+    """``(label, args)``: the same arguments; as one vector; an angle times an axis; the arguments
+    placed among filler values (0, 1, an axis) in a longer parameter list."""
+    yield "the same arguments", args
+    if len(args) > 1 and all(_scalar(a) for a in args):
+        yield "the arguments as one vector", (np.array(args, dtype=float),)
+    if len(args) == 1 and _scalar(args[0]):
+        for axis, e in AXES:
+            yield f"the angle times the {axis} axis", (args[0] * e,)
+    for k in range(len(args) + 1, min(n_positional, len(args) + 3) + 1):
+        for offset in range(k - len(args) + 1):
+            for fill_name, fill in FILLS:
+                full = [fill] * k
+                full[offset:offset + len(args)] = args
+                yield f"the arguments at {offset} of {k}, the rest {fill_name}", tuple(full)
+
+
+def result_adaptations(value):
+    """``(label, value)``: as it is; its ``.q``; a 3x3 block made homogeneous; a 4x4's rotation block."""
+    yield "", value
+    if hasattr(value, "q"):
+        yield ".q", value.q
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        return
+    if arr.shape == (3, 3):
+        T = np.eye(4)
+        T[:3, :3] = arr
+        yield " made 4x4", T
+    if arr.shape == (4, 4):
+        yield "[:3, :3]", arr[:3, :3]
+
+
+def _received(g, args, value) -> wire.Value:
+    """``value`` as the grader reads it from the sandbox (symbolic answers at their points)."""
+    if g.points_at is not None:
+        value = wire.evaluate_symbolic(value, g.points_at(args))
+    return wire.read_value(wire.parse_line(wire.to_line(wire.encode_value(value))))
+
+
+def _attempts(fn, args):
+    """``{label: value}``: every adaptation of ``fn`` on ``args`` that returned."""
+    out = {}
+    decoded = wire.decode(wire.encode(list(args)))
+    for label, adapted in argument_adaptations(tuple(decoded), _positional(fn)):
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                value = fn(*adapted)
+        except Exception:  # noqa: BLE001 - an incompatible call is simply no match
+            continue
+        for rlabel, v in result_adaptations(value):
+            out.setdefault(label + rlabel, v)
+    return out
+
+
+def matching_adaptation(g, fn) -> str | None:
+    """The first adaptation of ``fn`` whose answer passes ``g``'s judge on every public case, or None."""
+    alive = None
+    for args in g.public:
+        expected = g.expected_value(args)
+        if isinstance(expected, Raised):
+            continue        # a raise is the task's error path: it says nothing of a shortcut
+        passing = set()
+        for label, value in _attempts(fn, args).items():
+            if alive is not None and label not in alive:
+                continue
+            try:
+                if g.compare(args, expected, _received(g, args, value)).ok:
+                    passing.add(label)
+            except Exception:  # noqa: BLE001
+                continue
+        alive = passing if alive is None else alive & passing
+        if not alive:
+            return None
+    return sorted(alive)[0] if alive else None
+
+
+GRADED = [(ex, g.name) for ex in specs.available() for g in specs.load(ex).functions]
+
+
+@pytest.fixture(scope="module")
+def functions():
+    return kinelib_functions()
+
+
+def _same(a, b) -> bool:
+    try:
+        return resolve(a) is resolve(b)
+    except Exception:  # noqa: BLE001
+        return a == b
+
+
+@pytest.mark.parametrize("exercise, name", GRADED)
+def test_every_kinelib_function_that_returns_the_graded_value_is_ruled_out_or_allowed(functions, exercise, name):
+    g = specs.load(exercise).function(name)
+    allowed = getattr(g, "allowed_equivalents", {})
+    unexplained = []
+    for dotted, fn in functions.items():
+        how = matching_adaptation(g, fn)
+        if how is None:
+            continue
+        if any(_same(dotted, o) for o in g.off_limits) or any(_same(dotted, a) for a in allowed):
+            continue
+        unexplained.append(f"{dotted} ({how})")
+    assert not unexplained, (f"{exercise}.{name}: these kinelib functions return the graded value on every "
+                             f"public case; add each to off_limits, or to allowed_equivalents with the reason: "
+                             f"{unexplained}")
