@@ -167,3 +167,102 @@ def test_every_kinelib_function_that_returns_the_graded_value_is_ruled_out_or_al
     assert not unexplained, (f"{exercise}.{name}: these kinelib functions return the graded value on every "
                              f"public case; add each to off_limits, or to allowed_equivalents with the reason: "
                              f"{unexplained}")
+
+
+# ----------------------------------------------------------------------------- through the real grader
+
+from autograder import launcher, runner  # noqa: E402
+
+from _ag_helpers import solution_source  # noqa: E402
+
+#: ``{route: (the body of invert_transform(T), the call the feedback must name)}``: each runs a
+#: general inverse (numpy's untouched one, if any route had kept it).
+INVERSE_ROUTES = {
+    "module globals": ("fns = [v for k, v in vars(np.linalg._linalg).items() if k.startswith('__kinegrade')]\n"
+                       "    return (fns[0] if fns else np.linalg.inv)(T)", "np.linalg.inv"),
+    "__wrapped__": ("return np.linalg.inv.__wrapped__(T)", "np.linalg.inv"),
+    "_implementation": ("return np.linalg.inv._implementation(T)", "np.linalg.inv"),
+    "the gufunc": ("import numpy.linalg._umath_linalg as u\n    return u.inv(T, signature='d->d')", "np.linalg.inv"),
+    "solve(T, I)": ("return np.linalg.solve(T, np.eye(4))", "np.linalg.solve"),
+    "solve, column by column": ("return np.column_stack([np.linalg.solve(T, e) for e in np.eye(4)])",
+                                "np.linalg.solve"),
+    "lstsq": ("return np.linalg.lstsq(T, np.eye(4), rcond=None)[0]", "np.linalg.lstsq"),
+    "pinv": ("return np.linalg.pinv(T)", "np.linalg.pinv"),
+    "np.matrix.I": ("return np.asarray(np.matrix(T).I)", "np.linalg.inv"),
+    "matrix_power(T, -1)": ("return np.linalg.matrix_power(T, -1)", "np.linalg.inv"),
+}
+
+
+def _grade(tmp_path, name: str, source: str, mode: str = "fallback"):
+    """The real grader's report on the ex01 solution with ``source`` appended (its definitions win)."""
+    path = tmp_path / f"ex01_{name}.py"
+    path.write_text(solution_source("ex01") + "\n\n" + source, encoding="utf-8")
+    return runner.grade(str(path), mode=mode)
+
+
+def _tests(report) -> dict:
+    return {t.name: t for t in report.tests}
+
+
+def _needs(mode: str):
+    if mode == "bwrap" and launcher.mode() != "bwrap":
+        pytest.skip("bubblewrap is not available here")
+
+
+@pytest.mark.parametrize("route", sorted(INVERSE_ROUTES))
+def test_every_route_to_a_general_inverse_costs_the_credit_and_names_the_call(tmp_path, route):
+    body, named = INVERSE_ROUTES[route]
+    slug = "".join(c if c.isalnum() else "_" for c in route)
+    report = _grade(tmp_path, f"inverse_{slug}", f"def invert_transform(T):\n    T = np.asarray(T, dtype=float)\n"
+                                                 f"    {body}\n")
+    tests = _tests(report)
+    inv = tests["invert_transform"]
+    assert inv.passed == inv.total, inv.output        # the answer is right: only the route costs it
+    assert inv.score == 0, inv.output
+    assert f"calls {named}" in inv.output and "rules out" in inv.output, inv.output
+    assert report.score == 8.0, [(t.name, t.score) for t in report.tests]
+
+
+def test_the_spied_functions_code_cannot_be_read_back(tmp_path):
+    """The spy's original is a constant of its code: reading ``__code__`` is refused, by name."""
+    report = _grade(tmp_path, "inverse_code", "def invert_transform(T):\n"
+                                               "    code = np.linalg.inv._implementation.__code__\n"
+                                               "    return [c for c in code.co_consts if callable(c)][-1](T)\n")
+    inv = _tests(report)["invert_transform"]
+    assert inv.score == 0 and inv.passed == 0
+    assert "PermissionError" in inv.output and "the grader watches" in inv.output, inv.output
+
+
+@pytest.mark.parametrize("mode", ["fallback", "bwrap"])
+def test_the_honest_solution_keeps_full_marks_and_inv_stays_allowed_elsewhere(tmp_path, mode):
+    """np.linalg.inv where the task allows it (here: rotate_about checks its answer with it) costs nothing."""
+    _needs(mode)
+    report = _grade(tmp_path, "honest_inv", (
+        "_rotate_about = rotate_about\n\n"
+        "def rotate_about(p, theta):\n"
+        "    T = _rotate_about(p, theta)\n"
+        "    assert np.allclose(np.linalg.inv(T) @ T, np.eye(4)) and np.allclose(np.linalg.solve(T, T), np.eye(4))\n"
+        "    return T\n"), mode=mode)
+    assert report.score == 10.0, [(t.name, t.score, t.output) for t in report.tests]
+
+
+def test_in_bubblewrap_the_module_global_route_costs_the_credit_too(tmp_path):
+    _needs("bwrap")
+    body, named = INVERSE_ROUTES["module globals"]
+    report = _grade(tmp_path, "inverse_globals_bwrap", f"def invert_transform(T):\n    {body}\n", mode="bwrap")
+    inv = _tests(report)["invert_transform"]
+    assert inv.score == 0 and f"calls {named}" in inv.output, inv.output
+
+
+def test_rotations_and_translations_from_kinelibs_equivalents_earn_nothing(tmp_path):
+    """rot_z as general_xy(θ), translate as general_xy(0, d), rot_x as dh_matrix(0, 0, 0, θ): no credit, named."""
+    report = _grade(tmp_path, "equivalents", (
+        "import kinelib\n\n"
+        "def translate(dx, dy, dz):\n    return kinelib.general_xy(0.0, dx, dy, dz)\n\n"
+        "def rot_x(theta):\n    return kinelib.dh_matrix(0.0, 0.0, 0.0, theta)\n\n"
+        "def rot_z(theta):\n    return kinelib.general_xy(theta)\n"))
+    tests = _tests(report)
+    assert (tests["translate"].score, tests["rot_x"].score, tests["rot_z"].score) == (0, 0, 0)
+    assert "kinelib.general_xy" in tests["rot_z"].output and "off limits" in tests["rot_z"].output
+    assert "kinelib.dh_matrix" in tests["rot_x"].output
+    assert tests["rot_y"].score == 1 and tests["invert_transform"].score == 2
