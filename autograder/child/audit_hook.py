@@ -10,7 +10,8 @@ walls instead of one.  Once installed it cannot be removed.
 What it refuses: new processes of any kind (the worker was forked before any
 student code ran, so no fork is ever the harness's own), signals to other
 processes, sockets other than local pairs, ``ctypes``, the ``gc`` walkers,
-raising rlimits, replacing a function's code (or reading the code of one the grader spies on), links, sqlite, writes outside
+raising rlimits, replacing a function's code (and reading the code of one the
+grader spies on: it holds the original), links, sqlite, writes outside
 the scratch directory, reading outside the Python installation and system
 directories, changing directory outside the scratch directory, opening any
 directory as a file descriptor, and relative paths with ``..`` (together the
