@@ -87,6 +87,8 @@ class Limits:
         RLIMIT_NOFILE.
     scratch_bytes : int
         Size of the scratch directory under bubblewrap (a tmpfs of its own).
+    read_seconds : float
+        CPU budget of reading the submission's text into cells (``run_reader``).
     """
 
     load_seconds: float = 10.0
@@ -97,6 +99,7 @@ class Limits:
     file_bytes: int = 4 * 2**20
     open_files: int = 64
     scratch_bytes: int = 64 * 2**20
+    read_seconds: float = 20.0
 
     @property
     def cpu_seconds(self) -> int:
@@ -489,3 +492,107 @@ def start(scratch: str, request: bytes, n_functions: int, limits: Limits, uid: i
         for fd in child_fds:
             os.close(fd)
     return Child(proc, control_r, commands_w, [r for r, _ in channels], output, mode_, uid)
+
+
+def run_reader(data: bytes, request: dict, limits: Limits, mode_: str | None = None) -> tuple:
+    """Read a submission's text into cells in a walled child of its own (``child/reader.py``).
+
+    The child gets the file's bytes and ``request`` (``{"notebook", "max_code"}``),
+    the same walls as a worker (under bubblewrap in that mode; a fresh uid when
+    the grader is root; Landlock: read the Python installation, write nothing;
+    seccomp), a CPU budget (``limits.read_seconds``: RLIMIT_CPU, SIGXCPU then
+    SIGKILL), the workers' address space, and ``wall_factor`` times its budget
+    in wall time.  At most ``8 * max_code + 8 MiB`` of its answer are read.
+
+    Returns
+    -------
+    (bytes, dict)
+        What it wrote (one JSON object, unchecked: ``submission`` checks it),
+        and how it ended: ``status`` (its exit code, negative for a signal),
+        ``cpu`` (seconds it used), ``stopped`` (``"wall"``, ``"output"`` or
+        None: the grader stopped it), ``stderr`` (its last lines).
+    """
+    import json
+    import select
+
+    from .child.harness import readable_paths
+
+    mode_ = mode_ or mode()
+    uid = child_uid()
+    seconds = max(1, int(limits.read_seconds + 0.999))
+    rlimits = {"CPU": (seconds, seconds + 1), "AS": (limits.memory_bytes,) * 2, "FSIZE": (2**20,) * 2,
+               "NOFILE": (limits.open_files,) * 2, "CORE": (0, 0)}
+    paths = [HARNESS_DIR if mode_ == "bwrap" else harness_dir()]
+    boot = ("import resource, sys\n"
+            f"for _n, _v in {rlimits!r}.items():\n"
+            "    resource.setrlimit(getattr(resource, 'RLIMIT_' + _n), _v)\n"
+            f"sys.path[:0] = {paths!r}\n"
+            "from autograder.child.reader import main\n"
+            "main()\n")
+    hidden = [*grader_dirs(), *([_kinelib_dir()] if _kinelib_dir() else [])]
+    full = dict(request, uid=uid, walls=walls_setting(), read=list(readable_paths(hidden)),
+                preimport=uid is not None and not uid_can_read_python(mode_))
+    fds = [_memfd(json.dumps(full).encode("utf-8")), _memfd(data)]
+    out_r, out_w = os.pipe()
+    fds.append(out_w)
+    scratch = new_scratch(uid)
+    python = [sys.executable, "-I", "-B", "-c", boot, *[str(fd) for fd in fds]]
+    # --as-pid-1: bwrap then waits for the reader itself, so its CPU time reaches wait4's usage
+    cmd = [shutil.which("bwrap"), *_bwrap_args(scratch, 2**20), "--as-pid-1", *python] if mode_ == "bwrap" else python
+    env = {"PATH": "/usr/bin:/bin", "HOME": "/nonexistent", "LANG": "C.UTF-8", "LC_ALL": "C.UTF-8",
+           "PYTHONHASHSEED": "0"}
+    err = tempfile.TemporaryFile(prefix="kinegrade-reader-")
+    cap, chunks, size, stopped = 8 * int(request["max_code"]) + 8 * 2**20, [], 0, None
+    try:
+        proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=err, env=env,
+                                pass_fds=fds, close_fds=True, start_new_session=True, cwd=scratch)
+    except BaseException:
+        for fd in (*fds, out_r):
+            os.close(fd)
+        err.close()
+        shutil.rmtree(scratch, ignore_errors=True)
+        raise
+    for fd in fds:
+        os.close(fd)
+    deadline = time.monotonic() + limits.wall_factor * seconds + 10
+    try:
+        while True:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                stopped = "wall"
+                break
+            if not select.select([out_r], [], [], left)[0]:
+                continue
+            chunk = os.read(out_r, 1 << 20)
+            if not chunk:
+                break
+            size += len(chunk)
+            if size > cap:
+                stopped = "output"
+                break
+            chunks.append(chunk)
+    finally:
+        os.close(out_r)
+        status = usage = None
+        while stopped is None and time.monotonic() < deadline:    # it has answered: let it exit by itself
+            pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
+            if pid:
+                break
+            status = None
+            time.sleep(0.005)
+        if status is None:          # not reaped yet, so its pid (and group id) is still its own
+            for target in (lambda: os.killpg(proc.pid, signal.SIGKILL), proc.kill):
+                try:
+                    target()
+                except OSError:
+                    pass
+            _, status, usage = os.wait4(proc.pid, 0)
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        if uid is not None:
+            reap_uid(uid)
+        shutil.rmtree(scratch, ignore_errors=True)
+        err.seek(0)
+        stderr = err.read()[-2000:].decode("utf-8", "replace")
+        err.close()
+    return b"".join(chunks), {"status": proc.returncode, "cpu": usage.ru_utime + usage.ru_stime,
+                              "stopped": stopped, "stderr": stderr}

@@ -1,12 +1,15 @@
 """Reading a submission: a notebook or a ``.py`` file becomes a list of cells.
 
-This runs in the grader and only *reads* the student's file (as bytes, as
-JSON for a notebook); it never executes or compiles it.  The file is opened
-without following a symbolic link and without blocking, and only a regular
-file is read, at most a capped number of bytes.  Cells are plain source
-strings; a notebook's cells are turned into Python here by IPython's own input
-transformer (:func:`to_python`), so the sandbox runs them with plain ``exec``
-as a kernel would.  A ``.py`` file is run as Python runs it: nothing is
+This runs in the grader and reads the student's file once, as bytes: without
+following a symbolic link, without blocking, only a regular file, at most a
+capped number of bytes.  It never parses the text itself: decoding, the
+notebook's JSON, IPython's input transformer (a notebook's cells become the
+Python a kernel runs, so the sandbox runs them with plain ``exec``) and
+``ast`` all run in a walled child with a CPU and a memory budget
+(``child/reader.py``, started by ``launcher.run_reader``), and only its checked
+answer comes back (:func:`_checked`).  A file whose reading runs past its
+budget, or breaks the reader, gets a note and a score of 0; it never stalls the
+grader or a neighbour.  A ``.py`` file is run as Python runs it: nothing is
 changed.
 
 Which exercise a file is, is the caller's to say (:func:`choose_exercise`):
@@ -17,15 +20,14 @@ claim that differs is reported as a note.
 
 from __future__ import annotations
 
-import codecs
 import errno
-import functools
 import json
 import os
 import re
 import stat
 from dataclasses import dataclass, field
 
+from .child.reader import _IPYTHON_SIGNS, EXIT_BUDGET, statement_starts, to_python  # noqa: F401 - re-exported
 from .child.wire import clean_text
 
 __all__ = ["Submission", "SubmissionError", "read", "choose_exercise", "exercise_from_name", "to_python",
@@ -39,10 +41,17 @@ MAX_NOTEBOOK_BYTES = 50_000_000
 _OPEN_FLAGS = os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK | os.O_CLOEXEC
 _CHUNK = 1 << 20
 _EXERCISE_ID = re.compile(r"^ex\d\d$", re.IGNORECASE)
-_EXERCISE_COMMENT = re.compile(r"^#\s*exercise\s*[:=]\s*(ex\d\d)\b", re.MULTILINE | re.IGNORECASE)
 _EXERCISE_NAME = re.compile(r"^(ex\d\d)(?:[_\-.]|$)", re.IGNORECASE)
 _SURROGATE = re.compile("[\ud800-\udfff]")
 _UPLOAD = "submit the notebook (.ipynb) or the .py file itself"
+#: What the reader's answer may hold, at most (a notebook's cells, notes, the calls of its functions).
+_MAX_CELLS = 100_000
+_MAX_NOTES = 50
+_MAX_NOTE = 500
+_MAX_FUNCTIONS = 10_000
+_MAX_NAMES = 2_000
+_MAX_NAME = 200
+_NOT_YOURS = "this is not your mistake: it is graded again next time, or ask your instructor"
 
 
 class SubmissionError(Exception):
@@ -73,6 +82,12 @@ class Submission:
         and what to submit instead.
     data : bytes
         The file's bytes as read (its SHA-256 identifies the submission).
+    calls : dict
+        ``{top-level function: names its body calls}``, read from the source
+        in the reader (for ``source_rules``'s "fix that first").
+    trouble : bool
+        ``error`` is the grader's own failure (its reader could not run or
+        answer), not the file's: such a report is never kept.
     """
 
     path: str
@@ -83,6 +98,8 @@ class Submission:
     notes: list = field(default_factory=list)
     error: str | None = None
     data: bytes = b""
+    calls: dict = field(default_factory=dict)
+    trouble: bool = False
 
 
 # ----------------------------------------------------------------------------- the exercise
@@ -135,197 +152,6 @@ def choose_exercise(sub: Submission, caller: str | None = None) -> tuple:
             notes.append(f"{said}, which the grader does not go by: pass --exercise {claim} "
                          f"or name the file {claim}_....py / .ipynb")
     return chosen, notes
-
-
-def _meta_exercise(nb: dict, notes: list) -> str | None:
-    meta = nb.get("metadata") if isinstance(nb.get("metadata"), dict) else {}
-    kl = meta.get("kinelib") if isinstance(meta.get("kinelib"), dict) else {}
-    value = kl.get("exercise")
-    if value is None:
-        return None
-    if isinstance(value, str) and _EXERCISE_ID.match(value):
-        return value.lower()
-    shown = clean_text(value if isinstance(value, str) else repr(value)[:60], limit=60, newlines=False)
-    notes.append(f"metadata.kinelib.exercise is '{shown}', not an exercise id like ex01; ignored")
-    return None
-
-
-def _comment_exercise(sources) -> str | None:
-    for src in sources:
-        m = _EXERCISE_COMMENT.search(src)
-        if m:
-            return m.group(1).lower()
-    return None
-
-
-# ----------------------------------------------------------------------------- magics
-
-
-def _scan_line(line: str, depth: int, quote: str | None) -> tuple:
-    """Bracket depth, open string and backslash continuation after ``line`` (a simple tokenizer).
-
-    Good enough for the one question asked of it: does the next line start a
-    new statement?  Comments, strings (with their escapes, triple quotes
-    across lines) and brackets are followed.
-    """
-    i, n, continued = 0, len(line), False
-    while i < n:
-        c = line[i]
-        if quote:
-            if c == "\\":
-                i += 2
-            elif line.startswith(quote, i):
-                i, quote = i + len(quote), None
-            else:
-                i += 1
-            continue
-        if c == "#":
-            break
-        if c in "\"'":
-            quote = line[i:i + 3] if line[i:i + 3] in ('"""', "'''") else c
-            i += len(quote)
-            continue
-        if c in "([{":
-            depth += 1
-        elif c in ")]}":
-            depth = max(0, depth - 1)
-        elif c == "\\" and not line[i + 1:].strip():
-            continued = True
-        i += 1
-    escaped_newline = line.endswith("\\") and (len(line) - len(line.rstrip("\\"))) % 2 == 1
-    if quote in ("'", '"') and not escaped_newline:
-        quote = None    # a one-line string left open: a syntax error either way
-    return depth, quote, continued
-
-
-def statement_starts(lines) -> list:
-    """For each line, True when it begins a statement (not inside brackets, a string or a continuation)."""
-    out, depth, quote, continued = [], 0, None, False
-    for line in lines:
-        out.append(depth == 0 and quote is None and not continued)
-        depth, quote, continued = _scan_line(line.rstrip("\r"), depth, quote)
-    return out
-
-
-#: Cell magics whose body IPython runs as Python in the notebook's own namespace: the body is graded.
-#: Every other cell magic (``%%bash``, ``%%writefile``, ``%%timeit``, whose body runs in a function of
-#: its own, an unknown one) leaves nothing defined in the notebook, so the cell is dropped.
-_PYTHON_CELL_MAGICS = ("time", "capture", "prun")
-#: What can make IPython's reading differ from Python's: magics, shell and help lines, the autocall
-#: escapes (``/f x``, ``,f a b``, ``;f a b``), pasted prompts (``>>>``, ``...``, ``In [3]:``), an indented
-#: first line (IPython dedents the cell).  A cell with none of them is Python as it stands, and the
-#: transformer is not run on it.
-_IPYTHON_SIGNS = re.compile(r"[%!?]|^\s*([,;/]|>>>|\.\.\.|In \[\d*\]:)|\A\n*[ \t]", re.MULTILINE)
-
-
-@functools.lru_cache(maxsize=1)
-def _ipython_transformer():
-    """IPython's input transformer, made once (it keeps no state between cells)."""
-    try:
-        from IPython.core.inputtransformer2 import TransformerManager
-    except ImportError as exc:     # a grader installed without its dependencies: never guess
-        raise RuntimeError("the grader reads notebooks with IPython's input transformer, and IPython is not "
-                           "installed in its Python: pip install ipython") from exc
-    return TransformerManager()
-
-
-def to_python(source: str) -> str | None:
-    """A notebook cell's source as the Python IPython runs; None when IPython runs no Python of it.
-
-    The cell is turned into Python by IPython's own input transformer
-    (``IPython.core.inputtransformer2``), the code a Jupyter kernel uses, so a
-    cell means here what it meant in the student's notebook: a line magic
-    becomes ``get_ipython().run_line_magic(...)``, a shell line
-    ``get_ipython().system(...)``, a help line ``obj?`` a ``pinfo`` magic, an
-    indented cell is dedented, ``>>>`` prompts go.  The sandbox provides a
-    ``get_ipython()`` that runs ``%time``'s statement and does nothing for the
-    rest.  Cell magics are read first: ``%%time`` and the others of
-    ``_PYTHON_CELL_MAGICS`` keep their body (its line numbers too), any other
-    one drops the cell.  A cell that is not valid IPython either is left as it
-    is, for the sandbox to report its SyntaxError.
-    """
-    lines = source.split("\n")
-    first = lines[0].lstrip()
-    if first.startswith("%%"):
-        words = first[2:].split()
-        if not words or words[0] not in _PYTHON_CELL_MAGICS:
-            return None
-        source = "\n" + "\n".join(lines[1:])   # keeps the line numbers
-    if not _IPYTHON_SIGNS.search(source):
-        return source if source.endswith("\n") else source + "\n"
-    transformer = _ipython_transformer()
-    try:
-        out = transformer.transform_cell(source)
-    except Exception:  # noqa: BLE001 - IPython could not read it either: the sandbox reports the error
-        out = source
-    if source.startswith("\n") and not out.startswith("\n"):
-        out = "\n" * (len(source) - len(source.lstrip("\n"))) + out   # IPython drops leading blank lines
-    return out if out.endswith("\n") else out + "\n"
-
-
-# ----------------------------------------------------------------------------- cells
-
-
-def _decode(data: bytes, notes: list) -> str:
-    if data.startswith(codecs.BOM_UTF8):    # Python and Jupyter both accept a leading BOM
-        data = data[len(codecs.BOM_UTF8):]
-    try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        notes.append(f"the file is not valid UTF-8 (byte {exc.start}); undecodable bytes were replaced")
-        return data.decode("utf-8", errors="replace")
-
-
-def _cell_source(cell) -> str | None:
-    if not isinstance(cell, dict) or cell.get("cell_type") != "code":
-        return None
-    src = cell.get("source", "")
-    if isinstance(src, list):
-        src = "".join(s for s in src if isinstance(s, str))
-    return _SURROGATE.sub("\ufffd", src) if isinstance(src, str) else None
-
-
-def _notebook_cells(data: bytes, sub: Submission) -> list:
-    try:
-        nb = json.loads(_decode(data, sub.notes))
-    except (ValueError, RecursionError) as exc:
-        raise SubmissionError(f"the notebook is not valid JSON ({clean_text(str(exc), 120, newlines=False)}): "
-                              "upload the .ipynb file as Jupyter saved it") from None
-    if not isinstance(nb, dict) or not isinstance(nb.get("cells"), list):
-        raise SubmissionError("the notebook has no list of cells: upload the .ipynb file as Jupyter saved it")
-    sub.meta_exercise = _meta_exercise(nb, sub.notes)
-    sources = [(k, _cell_source(c)) for k, c in enumerate(nb["cells"])]
-    sources = [(k, s) for k, s in sources if s is not None]
-    code = sum(len(s.encode("utf-8")) for _, s in sources)
-    if code > MAX_BYTES:
-        raise SubmissionError(f"the notebook's code is too large to grade ({code} bytes of code; the limit "
-                              f"is {MAX_BYTES}): submit only the code of the exercise")
-    sub.comment_exercise = _comment_exercise(s for _, s in sources)
-    cells = []
-    for k, src in sources:
-        src = to_python(src)
-        if src is not None:
-            cells.append({"name": f"<cell {k + 1}>", "source": src})
-    return cells
-
-
-def _python_cells(text: str, name: str) -> list:
-    """A ``.py`` file: one cell per top-level ``# %%`` block (the whole file when there are none)."""
-    lines = text.splitlines(keepends=True)
-    blocks, current = [], []
-    for line, starts in zip(lines, statement_starts(line.rstrip("\r\n") for line in lines)):
-        if starts and line.startswith("# %%") and current:
-            blocks.append("".join(current))
-            current = []
-        current.append(line)
-    blocks.append("".join(current))
-    cells, offset = [], 0
-    for k, block in enumerate(blocks):
-        label = name if len(blocks) == 1 else f"{name} block {k + 1}"
-        # pad with newlines so line numbers in errors match the file
-        cells.append({"name": label, "source": "\n" * offset + block, "split": True})
-        offset += block.count("\n")
-    return cells
 
 
 # ----------------------------------------------------------------------------- the file
@@ -384,22 +210,152 @@ def _read_bytes(path: str, cap: int, notebook: bool) -> bytes:
         os.close(fd)
 
 
-def read(path: str) -> Submission:
-    """Read ``path`` into a :class:`Submission` (errors are recorded in ``error``, never raised)."""
+# ----------------------------------------------------------------------------- the reader's answer
+
+
+def _text(x, limit: int) -> bool:
+    return isinstance(x, str) and len(x) <= limit and not _SURROGATE.search(x)
+
+
+def _claim(x) -> bool:
+    return x is None or (isinstance(x, str) and bool(_EXERCISE_ID.match(x)) and x == x.lower())
+
+
+def _malformed(why: str) -> SubmissionError:
+    err = SubmissionError(f"the grader could not read this file (its reader gave a malformed answer: {why}); "
+                          + _NOT_YOURS)
+    err.trouble = True
+    return err
+
+
+def _checked_cells(cells, notebook: bool, name: str, cap: int) -> list:
+    """The reader's cells as ``Submission.cells``, named here; ``_malformed`` for anything else."""
+    if not isinstance(cells, list) or len(cells) > _MAX_CELLS:
+        raise _malformed("cells")
+    keys = {"index", "source", "split"} if not notebook else {"index", "source"}
+    out, total, previous = [], 0, -1
+    for k, cell in enumerate(cells):
+        if not isinstance(cell, dict) or set(cell) != keys or type(cell["index"]) is not int:
+            raise _malformed("a cell")
+        index, source = cell["index"], cell["source"]
+        if not _text(source, cap) or (index != k if not notebook else not previous < index < 10 * _MAX_CELLS):
+            raise _malformed("a cell")
+        total, previous = total + len(source), index
+        if total > cap:
+            raise _malformed("more code than was sent")
+        if notebook:
+            out.append({"name": f"<cell {index + 1}>", "source": source})
+        elif cell["split"] is not True:
+            raise _malformed("a cell")
+        else:
+            label = name if len(cells) == 1 else f"{name} block {index + 1}"
+            out.append({"name": label, "source": source, "split": True})
+    return out
+
+
+def _checked_calls(calls) -> dict:
+    if not isinstance(calls, dict) or len(calls) > _MAX_FUNCTIONS:
+        raise _malformed("calls")
+    for fn, names in calls.items():
+        if not _text(fn, _MAX_NAME) or not isinstance(names, list) or len(names) > _MAX_NAMES \
+                or not all(_text(n, _MAX_NAME) for n in names):
+            raise _malformed("calls")
+    return {fn: set(names) for fn, names in calls.items()}
+
+
+def _checked(raw: bytes, sub: Submission, notebook: bool, cap: int) -> None:
+    """Fill ``sub`` from the reader's answer, checking every field; ``SubmissionError`` for what is not right."""
+    try:
+        answer = json.loads(raw.decode("utf-8"))
+    except (ValueError, RecursionError):      # UnicodeDecodeError is a ValueError
+        raise _malformed("not one JSON object") from None
+    if not isinstance(answer, dict):
+        raise _malformed("not one JSON object")
+    if set(answer) == {"trouble"} and _text(answer["trouble"], _MAX_NOTE):
+        err = SubmissionError(f"the grader could not read this file ({clean_text(answer['trouble'], newlines=False)}"
+                              f"); {_NOT_YOURS}")
+        err.trouble = True
+        raise err
+    if set(answer) != {"cells", "notes", "meta_exercise", "comment_exercise", "calls", "error"}:
+        raise _malformed("its fields")
+    notes, error = answer["notes"], answer["error"]
+    if not isinstance(notes, list) or len(notes) > _MAX_NOTES or not all(_text(n, _MAX_NOTE) for n in notes) \
+            or not (error is None or _text(error, _MAX_NOTE)):
+        raise _malformed("notes")
+    if not _claim(answer["meta_exercise"]) or not _claim(answer["comment_exercise"]):
+        raise _malformed("the exercise it claims")
+    name = clean_text(os.path.basename(sub.path), newlines=False)
+    cells = _checked_cells(answer["cells"], notebook, name, cap)
+    calls = _checked_calls(answer["calls"])
+    sub.notes.extend(clean_text(n, newlines=False) for n in notes)
+    sub.meta_exercise, sub.comment_exercise = answer["meta_exercise"], answer["comment_exercise"]
+    if error is not None:
+        raise SubmissionError(clean_text(error, newlines=False))
+    sub.cells, sub.calls = cells, calls
+
+
+def _reader_failed(how: dict, notebook: bool, seconds: float) -> SubmissionError | None:
+    """Why the reader gave no answer, said for the student (None: it ended well)."""
+    what = "notebook" if notebook else "file"
+    if how["status"] == EXIT_BUDGET or how["cpu"] >= seconds - 0.05 or how["status"] in (-24, 128 + 24):
+        return SubmissionError(f"reading your {what} took more than {seconds:g} s of CPU (a cell of tens of "
+                               "thousands of blank lines, or hundreds of magics in one cell?): split it or remove "
+                               "what is not the exercise, and upload it again")
+    if how["stopped"] == "output":
+        return SubmissionError(f"your {what} makes more code than the grader takes (thousands of '# %%' blocks, "
+                               "or very long cells?): submit only the code of the exercise")
+    if how["stopped"] == "wall":
+        err = SubmissionError(f"the grader's reader of this {what} did not finish in time (the machine was busy); "
+                              + _NOT_YOURS)
+    elif how["status"] != 0:
+        err = SubmissionError(f"the grader could not read this {what} (its reader stopped with status "
+                              f"{how['status']}); {_NOT_YOURS}")
+    else:
+        return None
+    err.trouble = True
+    return err
+
+
+def _parse(sub: Submission, notebook: bool, limits, mode: str | None) -> None:
+    """The cells of ``sub.data``, read in the walled reader (``launcher.run_reader``) and checked here."""
+    from . import launcher
+
+    limits = limits or launcher.Limits()
+    cap = 4 * MAX_BYTES + 2**20        # IPython's calls quote the magics' text: more characters than came in
+    try:
+        raw, how = launcher.run_reader(sub.data, {"notebook": notebook, "max_code": MAX_BYTES}, limits, mode)
+    except OSError as exc:
+        err = SubmissionError(f"the grader could not start its reader ({exc.strerror or exc}); {_NOT_YOURS}")
+        err.trouble = True
+        raise err from None
+    failed = _reader_failed(how, notebook, float(max(1, int(limits.read_seconds + 0.999))))
+    if failed is not None:
+        raise failed
+    _checked(raw, sub, notebook, cap)
+
+
+def read(path: str, limits=None, mode: str | None = None, parse: bool = True) -> Submission:
+    """Read ``path`` into a :class:`Submission` (errors are recorded in ``error``, never raised).
+
+    Parameters
+    ----------
+    path : str
+    limits : launcher.Limits, optional
+        The reader's budgets (``read_seconds``, ``memory_bytes``); the defaults otherwise.
+    mode : {"bwrap", "fallback"}, optional
+        The reader's isolation; by default the best available.
+    parse : bool
+        False: only the bytes (and the errors of the file itself), no cells;
+        for a caller that needs the hash and the name's exercise only.
+    """
     sub = Submission(path=path)
-    name = os.path.basename(path)
-    notebook = name.lower().endswith(".ipynb")
+    notebook = os.path.basename(path).lower().endswith(".ipynb")
     try:
         sub.data = _read_bytes(path, MAX_NOTEBOOK_BYTES if notebook else MAX_BYTES, notebook)
-        if notebook:
-            sub.cells = _notebook_cells(sub.data, sub)
-        else:
-            text = _decode(sub.data, sub.notes)
-            sub.cells = _python_cells(text, clean_text(name, newlines=False))
-            sub.comment_exercise = _comment_exercise([text])
+        if parse:
+            _parse(sub, notebook, limits, mode)
     except SubmissionError as exc:
-        sub.error = str(exc)
-    except (MemoryError, RecursionError):
-        sub.error = f"the file is too complex to read; {_UPLOAD}"
+        sub.cells, sub.calls = [], {}
+        sub.error, sub.trouble = str(exc), getattr(exc, "trouble", False)
     sub.exercise = choose_exercise(sub)[0]
     return sub
