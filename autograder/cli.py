@@ -215,12 +215,16 @@ def _key_parts(job: _Job, args, limits, mode) -> list:
 
 def _prepare(path: str, args, limits, mode, journal) -> _Job:
     """Read one submission, choose its exercise, and look it up in the journal (no child runs here)."""
-    sub = submission.read(path)
+    # the cells are read (in the sandboxed reader) when graded; here only when the notebook's metadata
+    # must say the exercise, so that a file is read once
+    parse = not args.exercise and not submission.exercise_from_name(path)
+    sub = submission.read(path, limits, mode, parse=parse)
     exercise, notes = submission.choose_exercise(sub, args.exercise)
     job = _Job(path, _shown(path), exercise, notes)
     error = sub.error or _exercise_error(exercise, specs.available())
     if error:
         job.report = _error_report(job, error, args.seed, sub.notes)
+        job.report.grader_trouble = sub.trouble
         return job
     job.sha256 = hashlib.sha256(sub.data).hexdigest()
     if journal is not None:
@@ -234,12 +238,14 @@ def _grade_job(job: _Job, args, limits, mode, journal) -> Report:
     from . import runner
 
     # Read again rather than keep every file of the batch in memory; the runner reads nothing itself.
-    sub = submission.read(job.path)
+    sub = submission.read(job.path, limits, mode)
     if hashlib.sha256(sub.data).hexdigest() != job.sha256:
         job.key = None          # changed since it was looked up: graded as it is now, not kept
     try:
         if sub.error:
-            return _error_report(job, sub.error, args.seed, sub.notes)
+            rep = _error_report(job, sub.error, args.seed, sub.notes)
+            rep.grader_trouble = sub.trouble
+            return rep
         rep = runner.grade(job.path, exercise=args.exercise, seed=args.seed, limits=limits, mode=mode, sub=sub)
     except Exception as exc:  # noqa: BLE001 - one submission never stops a batch
         rep = _error_report(job, f"the grader could not grade this file ({type(exc).__name__}); "

@@ -532,7 +532,11 @@ def run_reader(data: bytes, request: dict, limits: Limits, mode_: str | None = N
     hidden = [*grader_dirs(), *([_kinelib_dir()] if _kinelib_dir() else [])]
     full = dict(request, uid=uid, walls=walls_setting(), read=list(readable_paths(hidden)),
                 preimport=uid is not None and not uid_can_read_python(mode_))
-    fds = [_memfd(json.dumps(full).encode("utf-8")), _memfd(data)]
+    fds = []
+    for blob in (json.dumps(full).encode("utf-8"), data):
+        fds.append(os.memfd_create("kinegrade-reader", 0))
+        with open(fds[-1], "wb", closefd=False) as f:
+            f.write(blob)
     out_r, out_w = os.pipe()
     fds.append(out_w)
     scratch = new_scratch(uid)

@@ -60,7 +60,7 @@ def grade(path: str, exercise: str | None = None, seed: int = 0, limits: launche
     """
     t0 = time.monotonic()
     limits = limits or launcher.Limits()
-    sub = sub or submission.read(path)
+    sub = sub or submission.read(path, limits, mode)
     exercise, claim_notes = submission.choose_exercise(sub, exercise)
     mode = mode or launcher.mode()
     report = Report(path=path, exercise=exercise, seed=seed, sha256=hashlib.sha256(sub.data).hexdigest())
@@ -81,6 +81,7 @@ def grade(path: str, exercise: str | None = None, seed: int = 0, limits: launche
     if sub.error:
         report.error = sub.error
         report.notes.append(sub.error)
+        report.grader_trouble = sub.trouble
         for name in results:
             supervisor.fail_missing(results[name], f"not graded: {sub.error}")
     else:
@@ -107,7 +108,7 @@ def grade(path: str, exercise: str | None = None, seed: int = 0, limits: launche
                 name=g.name, score=0.0, max_score=float(g.points), passed=0, total=len(results[g.name]),
                 output=f"the grader could not score this function ({type(exc).__name__})", public=len(g.public)))
     try:
-        point_at_failing_helpers(report.tests, sub.cells)
+        point_at_failing_helpers(report.tests, sub.cells, sub.calls)   # read in the sandboxed reader
     except Exception:  # noqa: BLE001 - a hint is not worth a crash
         pass
     report.score = round(sum(t.score for t in report.tests), 2)

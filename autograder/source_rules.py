@@ -30,12 +30,18 @@ def _called_names(cells) -> dict:
     return calls
 
 
-def calls_between(cells, names) -> dict:
-    """``{function: graded functions its body calls}``, read from the source (parsed, never run)."""
-    return {f: sorted((called & names) - {f}) for f, called in _called_names(cells).items() if f in names}
+def calls_between(cells, names, called=None) -> dict:
+    """``{function: graded functions its body calls}``, read from the source (parsed, never run).
+
+    ``called`` is that reading done already (``{function: set of names}``): the
+    grader's comes from the sandboxed reader (``Submission.calls``), so that it
+    never parses student text itself.
+    """
+    called = _called_names(cells) if called is None else called
+    return {f: sorted((set(c) & names) - {f}) for f, c in called.items() if f in names}
 
 
-def point_at_failing_helpers(tests, cells):
+def point_at_failing_helpers(tests, cells, called=None):
     """A failing function that calls another failing graded function is told to fix that one first."""
     # only a function that ran and gave wrong answers is a culprit: when nothing ran (the cells
     # never finished, the function is a stub), "it fails its own test" would not be the truth
@@ -44,7 +50,7 @@ def point_at_failing_helpers(tests, cells):
     failed = {t.name for t in tests if t.status != "passed" and t.name in ran}
     if len(failed) < 2:
         return
-    calls = calls_between(cells, {t.name for t in tests})
+    calls = calls_between(cells, {t.name for t in tests}, called)
     for t in tests:
         culprits = [n for n in calls.get(t.name, []) if n in failed]
         if t.name in failed and culprits:

@@ -82,9 +82,10 @@ class Submission:
         and what to submit instead.
     data : bytes
         The file's bytes as read (its SHA-256 identifies the submission).
-    calls : dict
+    calls : dict or None
         ``{top-level function: names its body calls}``, read from the source
-        in the reader (for ``source_rules``'s "fix that first").
+        in the reader (for ``source_rules``'s "fix that first"); None for a
+        Submission made by hand (``source_rules`` then parses its cells).
     trouble : bool
         ``error`` is the grader's own failure (its reader could not run or
         answer), not the file's: such a report is never kept.
@@ -98,7 +99,7 @@ class Submission:
     notes: list = field(default_factory=list)
     error: str | None = None
     data: bytes = b""
-    calls: dict = field(default_factory=dict)
+    calls: dict | None = None
     trouble: bool = False
 
 

@@ -177,8 +177,10 @@ def _allowed(module: str) -> bool:
         or top in sys.stdlib_module_names
 
 
-#: The one library the folder names besides numpy, and where: a symbolic input is a sympy Symbol.
-NAMED_LIBRARIES = {("wire.py", "sympy")}
+#: The libraries the folder names besides numpy, and where: a symbolic input is a sympy Symbol; the
+#: reader of a notebook turns its cells into Python with IPython's own input transformer (the module
+#: alone, imported only when a cell needs it; it runs no student code).
+NAMED_LIBRARIES = {("wire.py", "sympy"), ("reader.py", "IPython.core.inputtransformer2")}
 
 
 def test_the_sandboxed_folder_imports_only_itself_the_standard_library_and_numpy():

@@ -529,10 +529,10 @@ def test_one_bad_file_costs_only_its_own_report(tmp_path, fake, capsys, monkeypa
 def test_a_file_the_grader_cannot_even_read_costs_only_its_report(tmp_path, fake, capsys, monkeypatch):
     real = submission.read
 
-    def flaky(path):
+    def flaky(path, *args, **kwargs):
         if "bad" in path:
             raise RuntimeError("boom")
-        return real(path)
+        return real(path, *args, **kwargs)
 
     monkeypatch.setattr(submission, "read", flaky)
     (tmp_path / "ex01_bad.py").write_text("x = 1\n")
