@@ -31,6 +31,7 @@ import codecs
 import json
 import os
 import re
+import resource
 import sys
 
 __all__ = ["read", "to_python", "statement_starts", "called_names", "main", "EXIT_BUDGET"]
@@ -57,8 +58,6 @@ _IPYTHON_SIGNS = re.compile(r"[%!?]|^[^\S\n]*([,;/]|>>>|\.\.\.|In \[\d*\]:)|\A\n
 
 #: A cell whose (signs) x (length) exceeds this is transformed chunk by chunk (see :func:`_transform`).
 WHOLE_CELL_WORK = 2_000_000
-_CHUNK_CHARS = 4096
-_CHUNK_GROUPS = 64
 
 
 class Unreadable(Exception):
@@ -154,25 +153,35 @@ def _ipython():
     return _IPYTHON[0]
 
 
-def _chunks(lines: list, groups: list):
-    """``(start, end)`` line ranges of ``lines`` that end where a logical line ends (IPython's own grouping).
+def _rewritable(lines: list) -> bool:
+    """Could one of IPython's token transforms apply to this logical line? (never False when one could)
 
-    Consecutive logical lines are kept together up to a few kB or a few dozen
-    lines: each chunk is then small, so re-reading it once per rewrite costs
-    little, and no chunk can reach IPython's 500-rewrite limit.
+    Each needs a ``%``, ``!`` or ``?`` somewhere (magics, shell and help lines,
+    ``x = %time ...``), or an autocall escape ``,`` ``;`` ``/`` as its first token.
     """
-    start, size, count, previous = 0, 0, 0, 0
+    text = "".join(lines)
+    return "%" in text or "!" in text or "?" in text or text.lstrip()[:1] in (",", ";", "/")
+
+
+def _chunks(lines: list, groups: list):
+    """``(start, end, rewritable)``: ``lines`` cut where a logical line ends (IPython's own grouping).
+
+    A logical line that a transform could rewrite is a chunk of its own; the
+    runs of lines between them are passed through as they are.
+    """
+    start = previous = 0
     for group in groups[:-1]:
         end = group[-1].start[0] if group else 0     # the row (1-based) of its NEWLINE or NL token
         if not previous < end <= len(lines):
             continue
-        size += sum(len(line) for line in lines[previous:end])
-        count, previous = count + 1, end
-        if size >= _CHUNK_CHARS or count >= _CHUNK_GROUPS:
-            yield start, end
-            start, size, count = end, 0, 0
+        if _rewritable(lines[previous:end]):
+            if start < previous:
+                yield start, previous, False
+            yield previous, end, True
+            start = end
+        previous = end
     if start < len(lines):
-        yield start, len(lines)
+        yield start, len(lines), _rewritable(lines[start:])
 
 
 def _transform(source: str) -> str:
@@ -181,10 +190,12 @@ def _transform(source: str) -> str:
     ``transform_cell`` tokenises the whole cell again after each rewrite (one
     per magic line), so 499 ``%time`` lines in a 1 MB cell cost minutes.  When
     that product is large, the cell gets IPython's cleanup and line transforms
-    whole (dedent, prompts, cell magic) and its token transforms chunk by
-    chunk, each chunk a run of complete logical lines as IPython's own
-    tokeniser groups them: a rewrite never reaches past its logical line, so
-    the Python is the same, read in time linear in the cell.
+    whole (dedent, prompts, cell magic), is cut into logical lines as IPython's
+    own tokeniser groups them (once), and each logical line that a transform
+    could rewrite gets the token transforms on its own: a rewrite never reaches
+    past its logical line, so the Python is the same, read in time linear in
+    the cell.  (Unlike ``transform_cell``, a cell of 500 or more magics is not
+    refused: each logical line is far from IPython's 500-rewrite limit.)
     """
     manager, module = _ipython()
     signs = sum(1 for _ in _IPYTHON_SIGNS.finditer(source))
@@ -195,8 +206,8 @@ def _transform(source: str) -> str:
     for step in manager.cleanup_transforms + manager.line_transforms:
         lines = step(lines)
     out = []
-    for a, b in _chunks(lines, module.make_tokens_by_line(lines)):
-        out.extend(manager.do_token_transforms(lines[a:b]))
+    for a, b, rewritable in _chunks(lines, module.make_tokens_by_line(lines)):
+        out.extend(manager.do_token_transforms(lines[a:b]) if rewritable else lines[a:b])
     return "".join(out)
 
 
@@ -395,7 +406,6 @@ def _wall_in(request: dict) -> None:
     uid = request.get("uid")
     if uid is not None and os.geteuid() == 0:
         walls.become(uid)
-        import resource
         resource.setrlimit(resource.RLIMIT_NPROC, (4, 4))
     if request.get("walls") == "none":
         return
