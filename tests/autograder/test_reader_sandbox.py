@@ -28,7 +28,8 @@ from _modes import MODES, mode_folder, run_grader, skip_reason
 from autograder import launcher, runner, source_rules, submission
 from autograder.child import reader
 
-COURSE = sorted(p for folder in ("exercises", "solutions", "lectures") for p in glob.glob(os.path.join(REPO, folder, "*.ipynb")))
+COURSE = sorted(p for folder in ("exercises", "solutions", "lectures")
+                for p in glob.glob(os.path.join(REPO, folder, "*.ipynb")))
 COURSE += sorted(glob.glob(os.path.join(REPO, "submissions", "*.py")))
 #: 499 lines of ``%time`` in one cell, 0.9 MB: IPython's transform_cell re-reads the cell after each one.
 MAGIC_LINE = "%time x = [" + ", ".join(["1"] * 600) + "]\n"
