@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import argparse
 import collections
+import json
 import os
 import re
 import shutil
@@ -122,6 +123,16 @@ def walled_calls(log: Path):
     return calls, failed
 
 
+def below_full_marks(reports: Path) -> list[str]:
+    """The file names whose report is not full marks (or that could not be graded)."""
+    try:
+        data = json.loads(reports.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return ["(no reports)"]
+    return [f"{Path(r['submission']).name} {r['score']}/{r['max_score']}" for r in data
+            if r.get("error") or r["score"] != r["max_score"]]
+
+
 def header_numbers(machine: str) -> dict:
     """``{name: number}`` from this machine's kernel header for ``machine`` (64-bit names for aarch64)."""
     text = Path(HEADERS[machine]).read_text()
@@ -182,6 +193,8 @@ def main(argv=None) -> int:
         print(f"{name:24} {count:9}{mark}")
     print("failed:", ", ".join(f"{k} x{v}" for k, v in sorted(failed.items())) or "none")
     print(f"{len(calls)} distinct calls by the workers; kinegrade exited {status}")
+    print("below full marks (blank notebooks and ex01_alice, ex05_bob are meant to be):",
+          ", ".join(below_full_marks(log.with_suffix(".json"))) or "none")
     if not args.keep:
         shutil.rmtree(directory, ignore_errors=True)
     return 0 if status == 0 and set(calls) <= allowed else 1
