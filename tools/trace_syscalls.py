@@ -1,6 +1,7 @@
 """The system calls the sandboxed workers make, measured: where seccomp's allow-list comes from.
 
-    python tools/trace_syscalls.py [--groups submissions,notebooks,fairness] [--keep DIR]
+    python tools/trace_syscalls.py [--groups submissions,notebooks,fairness] [--keep DIR] [--options 'OPTS']
+    python tools/trace_syscalls.py --groups hostile --options '--load-time-limit 3 --time-limit 2'  # refusals
     python tools/trace_syscalls.py --numbers        # the allow-list's numbers, from the kernel's headers
 
 It writes the files the suites grade (``tools/compare_grading.py write``: the
@@ -86,12 +87,12 @@ def write_files(directory: Path, groups) -> list[Path]:
     return files + [probe]
 
 
-def trace(files, log: Path) -> int:
-    """Grade ``files`` in the fallback under ``strace -f``; the grader's exit status."""
+def trace(files, log: Path, options=()) -> int:
+    """Grade ``files`` in the fallback under ``strace -f`` (``options``: kinegrade's); its exit status."""
     env = dict(os.environ, KINEGRADE_SANDBOX="fallback")
     cmd = [shutil.which("strace") or "/usr/bin/strace", "-f", "-qq", "-s", "0", "-o", str(log),
            sys.executable, "-m", "autograder", "--no-cache", "--quiet", "--jobs", "1", "--json",
-           str(log.with_suffix(".json")), "--", *map(str, files)]
+           str(log.with_suffix(".json")), *options, "--", *map(str, files)]
     return subprocess.run(cmd, cwd=ROOT, env=env).returncode
 
 
@@ -168,10 +169,25 @@ def check_numbers() -> int:
     return 1 if wrong else 0
 
 
+def _verdict(name: str, machine: str, walls) -> str:
+    """What the filter answers ``name``: allowed, allowed on its arguments, or refused (and how)."""
+    if name in walls._ALLOW[machine]:
+        return "allowed"
+    if name in walls._SELF_ONLY[machine] or name in ("clone", "prctl"):
+        return "allowed on its arguments (walls._program)"
+    if name == "clone3":
+        return "refused on purpose (ENOSYS: the C library falls back to clone, which the filter can read)"
+    if name in walls._DENY[machine]:
+        return "REFUSED with EPERM: an honest submission made it"
+    return "REFUSED with ENOSYS (not in walls._ALLOW): an honest submission made it"
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--groups", default="submissions,notebooks,fairness",
                    help="compare_grading's groups to grade (default: submissions,notebooks,fairness)")
+    p.add_argument("--options", default="", metavar="'OPTS'",
+                   help="kinegrade's options (the hostile group: '--load-time-limit 3 --time-limit 2')")
     p.add_argument("--keep", metavar="DIR", help="keep the files and the strace log in DIR")
     p.add_argument("--numbers", action="store_true", help="check walls' numbers against the kernel headers")
     args = p.parse_args(argv)
@@ -184,20 +200,19 @@ def main(argv=None) -> int:
     files = write_files(directory / "files", args.groups.split(","))
     log = directory / "strace.log"
     print(f"grading {len(files)} files under strace (log: {log})", flush=True)
-    status = trace(files, log)
+    status = trace(files, log, args.options.split())
     calls, failed = walled_calls(log)
     machine = walls.platform.machine()
     allowed = set(walls._ALLOW[machine]) | set(walls._SELF_ONLY[machine]) | {"clone", "prctl"}
     for name, count in sorted(calls.items()):
-        mark = "" if name in allowed else "   <- not in walls._ALLOW"
-        print(f"{name:24} {count:9}{mark}")
+        print(f"{name:24} {count:9}   {_verdict(name, machine, walls)}")
     print("failed:", ", ".join(f"{k} x{v}" for k, v in sorted(failed.items())) or "none")
     print(f"{len(calls)} distinct calls by the workers; kinegrade exited {status}")
     print("below full marks (blank notebooks and ex01_alice, ex05_bob are meant to be):",
           ", ".join(below_full_marks(log.with_suffix(".json"))) or "none")
     if not args.keep:
         shutil.rmtree(directory, ignore_errors=True)
-    return 0 if status == 0 and set(calls) <= allowed else 1
+    return 0 if status == 0 and set(calls) <= allowed | {"clone3"} else 1
 
 
 if __name__ == "__main__":

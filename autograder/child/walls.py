@@ -13,14 +13,33 @@ Landlock (Linux >= 5.13, unprivileged)
     another process's environment), not kinelib's source (already imported).
     ABI 4 adds no TCP connect or bind; ABI 6 scopes signals and abstract unix
     sockets to the worker's own domain.  The ABI is probed, never assumed.
-seccomp
-    No process creation (``fork``, ``vfork``, ``clone`` without
-    ``CLONE_THREAD``, ``clone3``; threads still work), no ``exec``, no
-    sockets, no ``ptrace`` or access to other processes' memory, no signals to
-    any process but the worker itself, no ``setsid``/``setpgid`` (so it cannot
-    leave the process group the grader kills), no namespaces, io_uring, bpf or
-    perf.  Denied calls fail with ``EPERM`` (``ENOSYS`` for ``clone3``, so
-    the C library falls back to ``clone``, which the filter can read).
+seccomp: an allow-list, per architecture (x86-64, aarch64)
+    A worker may make the calls of ``_ALLOWED`` (memory, its descriptors,
+    entries in scratch, clocks and timers, its own signals, threads, who it
+    is), and a few more on their arguments: ``clone`` for a thread only
+    (``CLONE_THREAD``, no new namespace), ``kill``/``tgkill``/``prlimit64`` on
+    itself only (``prlimit64(0)`` too), ``prctl`` to name a thread.  Every
+    other call fails with ``ENOSYS``, so the C library and Python fall back
+    as on an older kernel (``clone3`` -> ``clone``), and a call added to a
+    kernel later is refused without anyone listing it.  The ones a hostile
+    cell tries (``_REFUSED``: processes, exec, sockets, ``ptrace``, SysV IPC,
+    POSIX queues, inotify, fanotify, keys, the scheduler of any process,
+    namespaces, io_uring, bpf, changing a file's mode, owner or times,
+    ``truncate`` by path, ``fallocate``)
+    fail with ``EPERM``, a clearer "not permitted".  Another ABI (i386, x32)
+    is killed.
+
+    How the list was made, and how to make it again: ``tools/trace_syscalls.py``
+    grades the bundled submissions, the solution and blank notebooks, the
+    fairness suite's honest forms and a probe (matplotlib drawing a PNG in
+    scratch, sympy, numpy's linear algebra, a thread) in the fallback under
+    ``strace -f`` and prints every call the walled workers make, marking any
+    the filter refuses; the list is that set (29 calls on x86-64) and what the
+    same libraries do on paths the trace may not take (``mremap``, signal
+    return, sleeping, ``statx``, ``pread64``, making and removing entries in
+    scratch).  Numbers: the kernel's tables (x86-64 ``asm/unistd_64.h``,
+    aarch64 ``asm-generic/unistd.h``); ``tools/trace_syscalls.py --numbers``
+    checks ``_NR`` against this machine's headers.
 A uid of its own
     When the harness is root, the worker becomes a fresh unprivileged uid with
     no groups and no capabilities (:func:`become`).
@@ -183,8 +202,8 @@ _ALLOWED = {
               "pwritev2", "lseek", "close", "close_range", "open", "openat", "creat", "fstat", "newfstatat",
               "stat", "lstat", "statx", "access", "faccessat", "faccessat2", "getdents64", "readlink",
               "readlinkat", "getcwd", "chdir", "fchdir", "fcntl", "dup", "dup2", "dup3", "ioctl", "pipe",
-              "pipe2", "poll", "ppoll", "select", "pselect6", "fsync", "fdatasync", "ftruncate", "truncate",
-              "fallocate", "fadvise64", "statfs", "fstatfs", "sendfile", "copy_file_range", "umask"),
+              "pipe2", "poll", "ppoll", "select", "pselect6", "fsync", "fdatasync", "ftruncate", "fadvise64",
+              "statfs", "fstatfs", "sendfile", "copy_file_range", "umask"),
     # making and removing entries (in scratch: Landlock refuses them anywhere else)
     "directories": ("mkdir", "mkdirat", "unlink", "unlinkat", "rmdir", "rename", "renameat", "renameat2"),
     # clocks, sleeping, the CPU and wall-time budgets (setitimer)
@@ -221,7 +240,11 @@ _REFUSED = (
     "setpriority", "ioprio_set", "migrate_pages", "move_pages",
     "io_uring_setup", "io_uring_enter", "io_uring_register", "bpf", "perf_event_open", "userfaultfd",
     "mknod", "mknodat", "name_to_handle_at", "open_by_handle_at",
-    "chmod", "fchmod", "fchmodat", "chown", "fchown", "fchownat", "lchown", "utimensat", "utimes",  # others'
+    # Landlock does not govern these, so a worker with the grader's uid (the fallback as an ordinary user)
+    # could change the grader's files' mode, owner or times; truncate by path is Landlock's only from
+    # ABI 3; fallocate(FALLOC_FL_KEEP_SIZE) reserves blocks that RLIMIT_FSIZE never counts (a full disk)
+    "chmod", "fchmod", "fchmodat", "chown", "fchown", "fchownat", "lchown", "utimensat", "utimes",
+    "truncate", "fallocate",
 )
 
 # The kernel's numbers (x86-64: asm/unistd_64.h; aarch64: asm-generic/unistd.h, 64-bit names), for

@@ -61,7 +61,7 @@ MUST_REFUSE = ("shmget", "shmat", "shmctl", "shmdt", "msgget", "msgsnd", "msgrcv
                "io_uring_enter", "io_uring_register", "bpf", "ptrace", "process_vm_readv", "process_vm_writev",
                "execve", "execveat", "fork", "vfork", "clone3", "socket", "socketpair", "tkill", "setsid",
                "setpgid", "unshare", "setns", "mount", "perf_event_open", "userfaultfd", "pidfd_open",
-               "pidfd_send_signal", "fchmod", "chmod", "fchown", "utimensat")
+               "pidfd_send_signal", "fchmod", "chmod", "fchown", "utimensat", "truncate", "fallocate")
 # What honest Python, numpy, sympy and matplotlib cells need (the trace's calls among them)
 MUST_ALLOW = ("read", "write", "openat", "close", "lseek", "newfstatat", "fstat", "getdents64", "ioctl",
               "mmap", "munmap", "mremap", "mprotect", "madvise", "brk", "futex", "set_robust_list", "rseq",
