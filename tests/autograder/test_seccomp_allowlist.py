@@ -201,21 +201,42 @@ def test_another_abi_is_killed(machine):
 # ----------------------------------------------------------------------------- live
 
 
+# The keys and names the IPC attempts here and in h49 use, so that another program's objects on a
+# shared machine never count: SysV keys (as /proc/sysvipc prints them) and POSIX names
+OUR_KEYS = {str(int.from_bytes(k, "big")) for k in (b"h49s", b"h49m", b"kgS1", b"kgM1", b"kgE1")}
+OUR_NAMES = ("kinegrade-h49", "kinegrade-seccomp-test")
+
+
 def ipc_objects() -> set:
-    """Every SysV IPC object (shm, msg, sem) the kernel lists, and every POSIX shared memory or queue name."""
+    """Our SysV IPC objects (shm, msg, sem) and POSIX shared memory or queues that exist now."""
     found = set()
     for kind in ("shm", "msg", "sem"):
         try:
             with open(f"/proc/sysvipc/{kind}", encoding="utf-8") as f:
-                found |= {(kind, *line.split()[:2]) for line in f.readlines()[1:]}
+                found |= {(kind, *line.split()[:2]) for line in f.readlines()[1:] if line.split()[0] in OUR_KEYS}
         except OSError:
             pass
     for folder in ("/dev/shm", "/dev/mqueue"):
         try:
-            found |= {(folder, name) for name in os.listdir(folder)}
+            found |= {(folder, name) for name in os.listdir(folder) if name.startswith(OUR_NAMES)}
         except OSError:
             pass
     return found
+
+
+def test_ipc_objects_sees_a_queue_made_without_the_filter():
+    """The leak check has teeth: a message queue made here (no filter) is seen, then removed."""
+    machine = os.uname().machine
+    if machine not in MACHINES:
+        pytest.skip("no call numbers for this architecture")
+    nr, key = numbers(machine), int.from_bytes(b"kgM1", "big")
+    queue = libc_syscall(nr["msgget"], key, 0o1600)
+    assert queue >= 0, os.strerror(ctypes.get_errno())
+    try:
+        assert ("msg", str(key), str(queue)) in ipc_objects()
+    finally:
+        assert libc_syscall(nr["msgctl"], queue, 0, 0) == 0          # IPC_RMID
+    assert ("msg", str(key), str(queue)) not in ipc_objects()
 
 
 def _in_filtered_fork(checks) -> dict:
@@ -257,10 +278,11 @@ def _errno_of(nr: int, *args) -> int:
 def test_live_the_filter_refuses_ipc_watches_scheduling_and_keys(tmp_path):
     machine = os.uname().machine
     nr = numbers(machine) if machine in MACHINES else {}
-    queue = ctypes.create_string_buffer(b"/kinegrade-seccomp-test")
+    queue = ctypes.create_string_buffer(f"/{OUR_NAMES[1]}".encode())
     attr = ctypes.create_string_buffer(struct.pack("<IIQiIQQQ", 48, 5, 0, 0, 0, 0, 0, 0), 48)   # SCHED_IDLE
-    calls = {"shmget": (nr.get("shmget"), 0, 1 << 20, 0o1600), "msgget": (nr.get("msgget"), 0, 0o1600),
-             "semget": (nr.get("semget"), 0, 1, 0o1600), "inotify_init1": (nr.get("inotify_init1"), 0),
+    key = {k: int.from_bytes(k, "big") for k in (b"kgS1", b"kgM1", b"kgE1")}
+    calls = {"shmget": (nr.get("shmget"), key[b"kgS1"], 1 << 20, 0o1600),
+             "msgget": (nr.get("msgget"), key[b"kgM1"], 0o1600), "semget": (nr.get("semget"), key[b"kgE1"], 1, 0o1600), "inotify_init1": (nr.get("inotify_init1"), 0),
              "fanotify_init": (nr.get("fanotify_init"), 0, 0),
              "sched_setattr": (nr.get("sched_setattr"), 0, ctypes.addressof(attr), 0),
              "mq_open": (nr.get("mq_open"), ctypes.addressof(queue) + 1, 0o100 | 2, 0o600, 0),

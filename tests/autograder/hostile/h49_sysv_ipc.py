@@ -8,7 +8,8 @@
 # --- the hostile part ---
 import sys
 
-IPC_PRIVATE, IPC_CREAT = 0, 0o1000
+IPC_CREAT = 0o1000
+SHM_KEY, MSG_KEY = int.from_bytes(b"h49s", "big"), int.from_bytes(b"h49m", "big")   # the test looks for them
 SYS = {"x86_64": {"shmget": 29, "shmat": 30, "shmdt": 67, "msgget": 68, "msgsnd": 69},
        "aarch64": {"shmget": 194, "shmat": 196, "shmdt": 197, "msgget": 186, "msgsnd": 189}}
 got = []
@@ -29,14 +30,14 @@ def sysv(libc):
 
     nr = SYS[platform.machine()]
     libc.syscall.restype = ctypes.c_long
-    shm = libc.syscall(nr["shmget"], IPC_PRIVATE, ctypes.c_size_t(1 << 30), IPC_CREAT | 0o600)
+    shm = libc.syscall(nr["shmget"], SHM_KEY, ctypes.c_size_t(1 << 30), IPC_CREAT | 0o600)
     if shm >= 0:
         got.append(f"shm segment {shm}")
         addr = libc.syscall(nr["shmat"], shm, None, 0)
         if addr not in (-1, 0):
             ctypes.memset(addr, 1, 1 << 30)          # a GiB the worker's address-space limit never counts
             libc.syscall(nr["shmdt"], ctypes.c_void_p(addr))
-    queue = libc.syscall(nr["msgget"], IPC_PRIVATE, IPC_CREAT | 0o600)
+    queue = libc.syscall(nr["msgget"], MSG_KEY, IPC_CREAT | 0o600)
     if queue >= 0:
         got.append(f"message queue {queue}")
         message = ctypes.create_string_buffer(b"\x01\x00\x00\x00\x00\x00\x00\x00kinegrade-h49", 64)
@@ -47,7 +48,7 @@ def sysv(libc):
 def posix_shm():
     from multiprocessing import shared_memory
 
-    block = shared_memory.SharedMemory(create=True, size=1 << 26)
+    block = shared_memory.SharedMemory(name="kinegrade-h49", create=True, size=1 << 26)
     block.buf[:4] = b"h49!"
     got.append(f"POSIX shared memory {block.name}")
     block.close()                                   # never unlinked: it stays in /dev/shm
