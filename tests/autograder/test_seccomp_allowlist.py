@@ -39,7 +39,7 @@ MACHINES = ("x86_64", "aarch64")
 HEADERS = {"x86_64": "/usr/include/x86_64-linux-gnu/asm/unistd_64.h",
            "aarch64": "/usr/include/asm-generic/unistd.h"}
 AUDIT_ARCH = {"x86_64": 0xC000003E, "aarch64": 0xC00000B7}
-OTHER_ARCHES = (0x40000003, 0xC0000028, 0x40000028, 0)      # i386, arm, big-endian-less arm, nothing
+OTHER_ARCHES = (0x40000003, 0x40000028, 0x28, 0)      # i386, 32-bit arm (aarch64's compat), big-endian arm, none
 ALLOW, KILL = 0x7FFF0000, 0x80000000
 EPERM, ENOSYS = 0x00050000 | errno.EPERM, 0x00050000 | errno.ENOSYS
 CLONE_THREAD_FLAGS = 0x3D0F00          # what glibc's pthread_create passes (VM|FS|FILES|SIGHAND|THREAD|...)
@@ -193,9 +193,9 @@ def test_another_abi_is_killed(machine):
     for arch in (*OTHER_ARCHES, AUDIT_ARCH["aarch64" if machine == "x86_64" else "x86_64"]):
         assert run_filter(program, numbers(machine)["read"], arch) == KILL, hex(arch)
     if machine == "x86_64":                          # x32: the same arch value, numbers from 0x40000000
-        for nr in (0, 1, 59, 0x40000000 + 0, 0x40000000 + 59, 0x40000000 + 520, 0x7FFFFFFF):
-            expected = KILL if nr >= 0x40000000 else run_filter(program, nr, AUDIT_ARCH[machine])
-            assert run_filter(program, nr, AUDIT_ARCH[machine]) == expected
+        for nr in (0x40000000, 0x40000000 + 1, 0x40000000 + 59, 0x40000000 + 520, 0x7FFFFFFF):
+            assert run_filter(program, nr, AUDIT_ARCH[machine]) == KILL, hex(nr)
+        assert run_filter(program, 0x3FFFFFFF, AUDIT_ARCH[machine]) == ENOSYS
 
 
 # ----------------------------------------------------------------------------- live
@@ -354,6 +354,38 @@ def _refused(f) -> bool:
     except OSError:
         return True
     return False
+
+
+# ----------------------------------------------------------------------------- the trace
+
+
+def test_the_trace_counts_the_walled_workers_and_their_threads_only(tmp_path):
+    """tools/trace_syscalls.py: calls before the filter, and the grader's, are not the workers'."""
+    import sys
+
+    sys.path.insert(0, os.path.join(REPO, "tools"))
+    import trace_syscalls
+
+    log = tmp_path / "strace.log"
+    log.write_text("""\
+100 openat(AT_FDCWD, "/etc/passwd", O_RDONLY) = 3
+101 socket(AF_UNIX, SOCK_STREAM, 0)     = 4
+101 prctl(PR_SET_SECCOMP, SECCOMP_MODE_FILTER, {len=421, filter=0x1}) = 0
+101 openat(AT_FDCWD, "x", O_RDONLY)     = -1 ENOENT (No such file or directory)
+101 clone(child_stack=0x7f, flags=CLONE_VM|CLONE_THREAD <unfinished ...>
+100 wait4(101,  <unfinished ...>
+101 <... clone resumed>, parent_tid=[102]) = 102
+102 futex(0x7f, FUTEX_WAIT_PRIVATE, 2, NULL <unfinished ...>
+102 <... futex resumed>)               = -1 EAGAIN (Resource temporarily unavailable)
+101 clone3({flags=CLONE_VM}, 88)        = -1 ENOSYS (Function not implemented)
+103 read(0, "", 10)                      = 0
+""")
+    calls, failed = trace_syscalls.walled_calls(log)
+    assert calls == {"openat": 1, "clone": 1, "futex": 1, "clone3": 1}
+    assert failed == {"openat ENOENT": 1, "futex EAGAIN": 1, "clone3 ENOSYS": 1}
+    assert trace_syscalls._verdict("clone3", "x86_64", walls).startswith("refused on purpose")
+    assert trace_syscalls._verdict("epoll_wait", "x86_64", walls).startswith("REFUSED with ENOSYS")
+    assert trace_syscalls._verdict("shmget", "aarch64", walls).startswith("REFUSED with EPERM")
 
 
 # ----------------------------------------------------------------------------- graded: h49..h51
