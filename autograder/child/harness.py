@@ -22,8 +22,8 @@ A worker
     Forked from the clean harness *before* any student code runs.  It closes
     every descriptor but its own result channel, becomes a uid of its own when
     the harness is root, sets its CPU limit, confines itself for good
-    (Landlock, seccomp: no process creation, no exec, no sockets, no signals
-    but to itself; see ``walls``), installs the audit hook (a tripwire),
+    (Landlock; seccomp, an allow-list: no process creation, exec, sockets,
+    IPC or signals but to itself; see ``walls``), installs the audit hook (a tripwire),
     runs the cells and then calls its one function on every case.  Each cell
     and the function have CPU budgets (``ITIMER_PROF``): a cell past its
     budget is stopped and the next one runs.
