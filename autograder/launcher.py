@@ -86,7 +86,11 @@ class Limits:
     open_files : int
         RLIMIT_NOFILE.
     scratch_bytes : int
-        Size of the scratch directory under bubblewrap (a tmpfs of its own).
+        Size of the scratch directory: a tmpfs of its own under bubblewrap and in the fallback as
+        root where the kernel allows a mount namespace; elsewhere a budget the grader enforces
+        while a worker runs (``supervisor.py``), the worker stopped past it.
+    scratch_files : int
+        The most files and folders in the scratch directory (the tmpfs's inodes, or the budget).
     """
 
     load_seconds: float = 10.0
@@ -97,6 +101,7 @@ class Limits:
     file_bytes: int = 4 * 2**20
     open_files: int = 64
     scratch_bytes: int = 64 * 2**20
+    scratch_files: int = 4096
 
     @property
     def cpu_seconds(self) -> int:
@@ -105,7 +110,8 @@ class Limits:
 
     def for_child(self) -> dict:
         return {"cell_seconds": self.load_seconds, "function_seconds": self.function_seconds,
-                "wall_factor": self.wall_factor, "cpu_seconds": self.cpu_seconds, "processes": self.processes}
+                "wall_factor": self.wall_factor, "cpu_seconds": self.cpu_seconds, "processes": self.processes,
+                "scratch_bytes": self.scratch_bytes, "scratch_files": self.scratch_files}
 
     def rlimits(self) -> dict:
         return {"AS": self.memory_bytes, "FSIZE": self.file_bytes, "NOFILE": self.open_files, "CORE": 0}
@@ -159,9 +165,14 @@ def harness_dir() -> str:
     return root
 
 
+#: Gradescope's copy of the zip (its wheel holds the grader and kinelib) and its results folder.
+GRADESCOPE_DIRS = ("/autograder/source", "/autograder/results")
+
+
 def grader_dirs() -> list:
-    """The grader's own package directory (specs, references): never readable by a worker."""
-    return [os.path.realpath(os.path.dirname(os.path.abspath(__file__)))]
+    """The grader's own directories (package, specs, Gradescope's source): never readable by a worker."""
+    own = [os.path.realpath(os.path.dirname(os.path.abspath(__file__)))]
+    return own + [d for d in GRADESCOPE_DIRS if os.path.isdir(d) and d not in own]
 
 
 def _kinelib_dir() -> str | None:
@@ -271,6 +282,21 @@ def mode() -> str:
     return "bwrap" if bwrap_available() else "fallback"
 
 
+def private_view(mode_: str, uid: int | None):
+    """The request's ``private_view``: True (the harness unshares, as root, in the fallback) or why not.
+
+    ``KINEGRADE_NAMESPACES=none`` stands in, in the tests, for a container without ``CAP_SYS_ADMIN``
+    (Docker's default), where ``unshare`` fails with ``EPERM``.
+    """
+    if mode_ == "bwrap":
+        return "bubblewrap gives the sandbox its own namespaces"
+    if uid is None:
+        return "the grader is not root"
+    if os.environ.get("KINEGRADE_NAMESPACES") == "none":
+        return "namespaces turned off (KINEGRADE_NAMESPACES=none)"
+    return True
+
+
 def walls_setting() -> str:
     """``KINEGRADE_WALLS=none`` turns Landlock and seccomp off: how the tests see a kernel without them."""
     return "none" if os.environ.get("KINEGRADE_WALLS") == "none" else "all"
@@ -317,12 +343,53 @@ def describe(mode_: str, walls: dict | None = None) -> str:
         parts.append("fallback (no bubblewrap)")
     parts.append(f"Landlock ABI {landlock}" if landlock else "no Landlock")
     parts.append("seccomp (no processes, exec or sockets)" if seccomp else "no seccomp")
+    if mode_ != "bwrap":
+        parts += _describe_view((walls or {}).get("view"), landlock)
     parts += [who, "rlimits, CPU budgets, audit hook"]
     text = ", ".join(parts)
     if is_weak(mode_, walls):
         text = ("WEAK ISOLATION: the student code was not confined by the operating system "
                 "(no bubblewrap, and no Landlock or seccomp here); " + text)
     return text
+
+
+def _describe_view(view, landlock: int) -> list:
+    """The fallback's file-system view as the harness reported it (``ready``), in the report's words."""
+    if not isinstance(view, dict):
+        return []
+    mib = f"{Limits.scratch_bytes / 2**20:g} MiB"
+    if view.get("scratch_tmpfs"):
+        parts = [f"own mount and IPC namespaces (scratch a {mib} tmpfs, private /tmp"
+                 + (", the grader hidden)" if view.get("hidden") else ")")]
+    else:
+        why = str(view.get("problem") or "refused")[:120]
+        parts = [f"no mount namespace here ({why}): scratch budget ({mib}, "
+                 f"{Limits.scratch_files} files) enforced by the grader"]
+    if not view.get("hidden") and not landlock and grader_readable_by_others():
+        parts.append("the grader's files are readable by other users (chmod -R go-rwx them)")
+    return parts
+
+
+def grader_readable_by_others() -> bool:
+    """Could a uid of the sandbox (neither owner nor group) read or stat a file of the grader's specs?"""
+    specs = os.path.join(grader_dirs()[0], "specs", "__init__.py")
+    return _others_can_read(specs) or _others_can_search(os.path.dirname(specs))
+
+
+def _others_can_search(path: str) -> bool:
+    """Can others reach ``path`` and what is in it (``stat`` its entries): every folder o+x?"""
+    import stat
+
+    path = os.path.realpath(path)
+    try:
+        while True:
+            if not os.stat(path).st_mode & stat.S_IXOTH:
+                return False
+            if path == "/":
+                return True
+            path = os.path.dirname(path)
+    except OSError:
+        return False
 
 
 def _others_can_read(path: str) -> bool:
@@ -368,11 +435,149 @@ def child_uid() -> int | None:
 
 
 def new_scratch(uid: int | None) -> str:
-    """A fresh private scratch directory, owned by the child's uid."""
+    """A fresh private scratch directory (0700), owned by the child's uid."""
     d = tempfile.mkdtemp(prefix="kinegrade-")
     if uid is not None:
         os.chown(d, uid, uid)
     return d
+
+
+def remove_scratch(path: str) -> None:
+    """Remove a scratch directory whatever the child did to it: ``chmod 0`` anywhere, links, FIFOs.
+
+    Only once nothing of the child runs.  Each folder is made ``u+rwx`` before
+    it is opened (the grader owns it, or is root); entries are removed through
+    the folder's descriptor, and a symbolic link is removed, never followed.
+    """
+    import stat
+
+    try:
+        st = os.lstat(path)
+    except FileNotFoundError:
+        return
+    if not stat.S_ISDIR(st.st_mode):
+        os.unlink(path)
+        return
+    parent = os.open(os.path.dirname(os.path.abspath(path)) or "/", os.O_RDONLY | os.O_DIRECTORY)
+    try:
+        _remove_entry(parent, os.path.basename(os.path.abspath(path)))
+    except OSError:
+        pass
+    finally:
+        os.close(parent)
+
+
+def _remove_entry(parent: int, name: str, depth: int = 0) -> None:
+    """Remove ``name`` in the folder ``parent`` (a descriptor), a folder's content first."""
+    import stat
+
+    st = os.lstat(name, dir_fd=parent)
+    if not stat.S_ISDIR(st.st_mode):
+        os.unlink(name, dir_fd=parent)
+        return
+    if depth > 200:        # deeper than any path the kernel resolves: leave it to the OS's cleanup
+        return
+    if stat.S_IMODE(st.st_mode) & 0o700 != 0o700:
+        _owner_rwx(name, parent)
+    fd = os.open(name, os.O_RDONLY | os.O_DIRECTORY | os.O_NOFOLLOW, dir_fd=parent)
+    try:
+        for entry in os.listdir(fd):
+            try:
+                _remove_entry(fd, entry, depth + 1)
+            except FileNotFoundError:
+                pass
+    finally:
+        os.close(fd)
+    os.rmdir(name, dir_fd=parent)
+
+
+def _owner_rwx(name: str, parent: int | None = None) -> None:
+    """``chmod u+rwx`` a folder, never through a symbolic link (``O_PATH | O_NOFOLLOW | O_DIRECTORY``)."""
+    fd = os.open(name, os.O_PATH | os.O_NOFOLLOW | os.O_DIRECTORY, dir_fd=parent)
+    try:
+        os.chmod(f"/proc/self/fd/{fd}", 0o700)     # fchmod refuses an O_PATH descriptor
+    finally:
+        os.close(fd)
+
+
+def scratch_usage(path: str, max_files: int) -> tuple:
+    """``(bytes on disk, files and folders)`` of a scratch directory, walked without following links.
+
+    Stops counting past ``max_files``.  A folder the grader cannot list (an
+    ordinary user's child did ``chmod`` it) is made ``u+rwx`` again; one that
+    still cannot be listed counts as over the budget (``max_files + 1``).
+    """
+    total, count, stack = 0, 0, [path]
+    while stack and count <= max_files:
+        folder = stack.pop()
+        try:
+            entries = _scan(folder)
+        except OSError:
+            return total, max_files + 1
+        for entry in entries:
+            count += 1
+            try:
+                st = entry.stat(follow_symlinks=False)
+            except OSError:
+                continue
+            total += st.st_blocks * 512
+            if entry.is_dir(follow_symlinks=False):
+                stack.append(entry.path)
+    return total, count
+
+
+def _scan(folder: str) -> list:
+    try:
+        with os.scandir(folder) as it:
+            return list(it)
+    except PermissionError:
+        _owner_rwx(folder)
+        with os.scandir(folder) as it:
+            return list(it)
+
+
+#: /proc/sysvipc files, the id column's name, and how to remove one (shmctl/msgctl/semctl ``IPC_RMID``).
+_SYSV = (("shm", "shmid", "shmctl"), ("msg", "msqid", "msgctl"), ("sem", "semid", "semctl"))
+
+
+def ipc_objects(uid: int) -> list:
+    """``[(kind, id)]``: the SysV shared memory, message queues and semaphores that ``uid`` owns or made.
+
+    Only this IPC namespace's: a child with its own (the fallback as root) takes its objects with it.
+    """
+    found = []
+    for kind, id_column, _ in _SYSV:
+        try:
+            with open(f"/proc/sysvipc/{kind}", encoding="ascii") as f:
+                header, *rows = [line.split() for line in f]
+        except (OSError, ValueError):
+            continue
+        at = {name: k for k, name in enumerate(header)}
+        for row in rows:
+            try:
+                if uid in (int(row[at["uid"]]), int(row[at["cuid"]])):
+                    found.append((kind, int(row[at[id_column]])))
+            except (KeyError, IndexError, ValueError):
+                continue
+    return found
+
+
+def remove_ipc(uid: int) -> int:
+    """Remove every SysV IPC object of ``uid`` (root only): how many went.  Memory a child left in
+    detached segments, or a queue a neighbour could read, does not outlive it."""
+    if not is_root() or not sys.platform.startswith("linux"):
+        return 0
+    import ctypes
+
+    libc = ctypes.CDLL(None, use_errno=True)
+    calls = {kind: getattr(libc, call) for kind, _, call in _SYSV}
+    removed = 0
+    for kind, ident in ipc_objects(uid):
+        # IPC_RMID is 0; semctl's second argument is the semaphore number (ignored by IPC_RMID)
+        args = (ident, 0, 0) if kind == "sem" else (ident, 0, None)
+        if calls[kind](*args) == 0:
+            removed += 1
+    return removed
 
 
 @dataclass
@@ -386,6 +591,7 @@ class Child:
     output: object                 # the grader's own handle on the child's stdout/stderr file
     mode: str
     uid: int | None
+    scratch: str = ""
 
     def run(self, k: int, skip=(), quiet: bool = False) -> None:
         """Ask the harness to fork the worker of function ``k``."""
@@ -407,6 +613,7 @@ class Child:
             pass
         if self.uid is not None:
             reap_uid(self.uid)
+            remove_ipc(self.uid)
 
     def close(self) -> None:
         self.kill()
@@ -488,4 +695,4 @@ def start(scratch: str, request: bytes, n_functions: int, limits: Limits, uid: i
     finally:
         for fd in child_fds:
             os.close(fd)
-    return Child(proc, control_r, commands_w, [r for r, _ in channels], output, mode_, uid)
+    return Child(proc, control_r, commands_w, [r for r, _ in channels], output, mode_, uid, scratch)

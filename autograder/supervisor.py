@@ -21,7 +21,6 @@ import json
 import os
 import selectors
 import signal
-import shutil
 import time
 from dataclasses import dataclass, field
 
@@ -33,6 +32,8 @@ from .child.harness import WALLS_FAILED
 MAX_CHANNEL_BYTES = 20_000_000
 #: Wall seconds the harness may take to import numpy, kinelib and what the cells need.
 START_SECONDS = 120.0
+#: Wall seconds between two measures of a scratch directory that is not a sized tmpfs.
+SCRATCH_POLL = 0.2
 
 
 class LineReader:
@@ -134,7 +135,8 @@ def _request(spec, sub, functions, cases, scratch_inside, uid, limits, mode="bwr
     # "library": imported, every module, before the walls (the tripwires need it, the cells use it)
     request = {"exercise": spec.exercise, "cells": sub.cells, "functions": fns, "off_limits": off, "spied": spied,
                "scratch": scratch_inside, "library": "kinelib", "preload": preload, "uid": uid, "limits": limits.for_child(),
-               "hidden": hidden, "walls": launcher.walls_setting(), "preload_stdlib": uid is not None and not launcher.uid_can_read_python(mode)}
+               "hidden": hidden, "walls": launcher.walls_setting(), "preload_stdlib": uid is not None and not launcher.uid_can_read_python(mode),
+               "private_view": launcher.private_view(mode, uid)}
     return json.dumps(request).encode("utf-8", "surrogatepass")
 
 
@@ -197,8 +199,10 @@ def _store_case(case_results, ev, defined) -> bool:
 class _Worker:
     """Reading one function's channel: its ``loaded`` line, its cases, ``budget``, ``done``."""
 
-    def __init__(self, child, k, case_results, limits):
+    def __init__(self, child, k, case_results, limits, budget=None):
         self.reader = LineReader(child.channels[k])
+        self.budget = budget        # () -> why the scratch directory is over its budget, or None
+        self.disk = None            # that reason, when the worker was stopped for it
         self.cases = case_results
         self.limits = limits
         self.loaded = None
@@ -216,10 +220,16 @@ class _Worker:
         cell_wall = lim.wall_factor * lim.load_seconds + 5
         deadline = time.monotonic() + cell_wall
         while True:
-            ev = self.reader.next(deadline)
+            ev = self.reader.next(min(deadline, time.monotonic() + SCRATCH_POLL) if self.budget else deadline)
             if ev == "eof":
-                return "flood" if self.reader.total > MAX_CHANNEL_BYTES else "closed"
+                if self.reader.total > MAX_CHANNEL_BYTES:
+                    return "flood"
+                return "disk" if self._over_budget() else "closed"
             if ev == "timeout":
+                if self.budget and time.monotonic() < deadline:
+                    if self._over_budget():
+                        return "disk"
+                    continue
                 return "timeout"
             kind = ev.get("event")
             if kind == "walled" and not self.walled and self.unit is None and self.loaded is None:
@@ -242,9 +252,33 @@ class _Worker:
             else:
                 self.ignored += 1
 
+    def _over_budget(self) -> bool:
+        self.disk = self.budget() if self.budget else None
+        return self.disk is not None
+
     def close(self):
         self.ignored += self.reader.malformed
         self.reader.close()
+
+
+def scratch_budget(child, limits, walls: dict):
+    """``() -> reason or None`` when the scratch directory is a plain folder (no sized tmpfs holds it).
+
+    The fallback where the kernel refused a mount namespace, and an ordinary
+    user's: RLIMIT_FSIZE bounds one file, this the total and the count.
+    """
+    view = walls.get("view") if isinstance(walls.get("view"), dict) else {}
+    if view.get("scratch_tmpfs") or child.mode == "bwrap" and launcher._sized_tmpfs() or not child.scratch:
+        return None
+
+    def over():
+        used, files = launcher.scratch_usage(child.scratch, limits.scratch_files)
+        if used > limits.scratch_bytes or files > limits.scratch_files:
+            return (f"wrote more than its scratch folder may hold ({limits.scratch_bytes / 2**20:g} MiB, "
+                    f"{limits.scratch_files} files) and was stopped")
+        return None
+
+    return over
 
 
 def _await_exit(control: LineReader, k: int, deadline: float):
@@ -281,7 +315,7 @@ def run(spec, sub, cases, limits, mode, results) -> RunInfo:
             child = launcher.start(scratch, _request(spec, sub, remaining, cases, inside, uid, limits, mode),
                                   len(remaining), limits, uid, mode)
         except BaseException:
-            shutil.rmtree(scratch, ignore_errors=True)
+            launcher.remove_scratch(scratch)
             raise
         control = LineReader(child.control)
         try:
@@ -294,13 +328,30 @@ def run(spec, sub, cases, limits, mode, results) -> RunInfo:
                 info.stdout = child.output_head()
             else:
                 child.output.close()
-            shutil.rmtree(scratch, ignore_errors=True)
+            launcher.remove_scratch(scratch)
     for name in remaining:
         fail_missing(results[name], "not graded: the submission's process kept dying")
     if info.ignored:
         info.notes.append(f"{sum(info.ignored.values())} line(s) on the result channels of "
                           f"{', '.join(info.ignored)} were not answers to their cases and were ignored")
     return info
+
+
+def _disk_stop(child, worker, remaining, k, results, info, skip) -> list:
+    """A worker past its scratch budget: kill the sandbox; a cell that did it is skipped in a fresh one."""
+    child.kill()
+    name = remaining[k]
+    if worker.loaded is None and worker.unit is not None and worker.unit not in skip:
+        skip.append(worker.unit)
+        info.notes.append(f"a cell ({_unit_name(info.cells, worker.unit, worker.unit_line)}) {worker.disk}; "
+                          f"it was skipped when running the rest")
+        return remaining[k:]
+    if worker.loaded is None:
+        fail_missing(results[name], f"its process ended while running the cells: it {worker.disk}")
+        return remaining[k + 1:]
+    info.notes.append(f"{name} {worker.disk}")
+    fail_missing(results[name], f"stopped: it {worker.disk}")
+    return remaining[k + 1:]
 
 
 def _drive(child, control, remaining, results, limits, info, skip, printed) -> list:
@@ -315,13 +366,16 @@ def _drive(child, control, remaining, results, limits, info, skip, printed) -> l
         return []
     walls = ready.get("walls") if isinstance(ready.get("walls"), dict) else {}
     info.walls = info.walls or walls
+    budget = scratch_budget(child, limits, walls)
     for k, name in enumerate(remaining):
         child.run(k, skip, quiet=printed or k > 0)
-        worker = _Worker(child, k, results[name], limits)
+        worker = _Worker(child, k, results[name], limits, budget)
         try:
             how = worker.read()
         finally:
             worker.close()
+        if how == "disk":
+            return _disk_stop(child, worker, remaining, k, results, info, skip)
         status, cpu = _await_exit(control, k, time.monotonic() + 10) if how == "closed" else (None, 0.0)
         if how == "closed" and worker.loaded is None and worker.unit is not None and worker.unit not in skip \
                 and _cpu_killed(status, cpu, limits):

@@ -41,7 +41,7 @@ import signal
 import sys
 import types
 
-from . import audit_hook, codeswap, wire
+from . import audit_hook, codeswap, mounts, wire
 from .walls import Ruleset, become, install_seccomp, seccomp_supported
 
 #: Exit status of a worker whose walls could not be put up (it ran no student code).
@@ -226,6 +226,24 @@ class Walls:
                 "scoped_signals": bool(self.ruleset and self.ruleset.scopes_signals)}
 
 
+def _private_view(request, scratch: str, read_roots) -> dict:
+    """The fallback as root: own mount and IPC namespaces, scratch a sized tmpfs, the grader hidden.
+
+    The request says whether to try (``private_view``: true, or why not: not
+    root, bubblewrap gives its own, turned off); what was done goes into
+    ``ready``, and where it was not, the grader enforces a disk budget instead.
+    """
+    want = request.get("private_view")
+    if want is not True:
+        return {"namespaces": False, "scratch_tmpfs": False, "problem": str(want or "not asked for")[:200]}
+    limits = request["limits"]
+    view = mounts.private_view(scratch, int(limits["scratch_bytes"]), int(limits["scratch_files"]),
+                               int(request["uid"]), hide=sorted(_hidden_paths(request.get("hidden", []))),
+                               keep=read_roots)
+    os.chdir(scratch)      # the tmpfs now mounted there, not the folder beneath it
+    return view
+
+
 def main(argv=None) -> None:
     """``python -c '...; main()' REQUEST_FD CONTROL_OUT_FD CONTROL_IN_FD CHANNEL_FD...``."""
     argv = sys.argv[1:] if argv is None else argv
@@ -239,10 +257,11 @@ def main(argv=None) -> None:
     codeswap.install_spies(request.get("spied", []))
     scratch = os.path.normpath(request["scratch"])
     read_roots = readable_paths(request.get("hidden", []))
+    view = _private_view(request, scratch, read_roots)   # before the walls: their rules name the new mounts
     walls = Walls(scratch, read_roots, none=request.get("walls") == "none")
     protected = _protected_files(tripwired)
     audit_hook.disarm_unaudited()    # once, here: the harness needs none of what it removes
-    _send(out_fd, {"event": "ready", "walls": walls.describe(), "tripwired": tripwired})
+    _send(out_fd, {"event": "ready", "walls": dict(walls.describe(), view=view), "tripwired": tripwired})
     commands = os.fdopen(in_fd, "rb", buffering=0)
     for line in commands:
         command = wire.parse_line(line.rstrip(b"\n")) or {}
