@@ -377,6 +377,8 @@ def _drive(child, control, remaining, results, limits, info, skip, printed) -> l
         if how == "disk":
             return _disk_stop(child, worker, remaining, k, results, info, skip)
         status, cpu = _await_exit(control, k, time.monotonic() + 10) if how == "closed" else (None, 0.0)
+        if child.uid is not None and status is not None:
+            launcher.remove_ipc(child.uid)   # what this worker left in SysV IPC, before the next one runs
         if how == "closed" and worker.loaded is None and worker.unit is not None and worker.unit not in skip \
                 and _cpu_killed(status, cpu, limits):
             # the kernel stopped it in a cell that went on past its budget: a fresh sandbox skips
