@@ -99,6 +99,10 @@ fi
 "$VENV/bin/python" -m pip install -q "${{PINS[@]}}"
 "$VENV/bin/python" -m pip install -q --no-deps --no-index "wheels/{wheel}"
 chmod -R a+rX "$VENV"      # the sandbox's fresh uids run this Python
+# ... but never read the grader (its specs hold the hidden cases), kinelib (the references) or this zip (its
+# wheel holds both): Landlock hides them where the kernel has it, these permissions where it has not
+SITE=$("$VENV/bin/python" -I -c "import sysconfig; print(sysconfig.get_paths()['purelib'])")
+chmod -R go-rwx "$SITE/autograder" "$SITE/kinelib" "$SITE/{dist_info}" "$PWD"
 "$VENV/bin/python" -I -c "import autograder.gradescope, kinelib, numpy, sympy, IPython.core.inputtransformer2
 print('setup.sh: kinegrade ready: numpy', numpy.__version__, 'sympy', sympy.__version__)"
 """
@@ -238,7 +242,7 @@ def setup_script(exercise: str, wheel: str, versions: dict, floor: tuple) -> str
     return SETUP_SH.format(exercise=exercise, venv=VENV, pins=" ".join(pins), pins_text=", ".join(pins),
                            wheel=wheel, need=repr(floor), python_requires=f">={floor[0]}.{floor[1]}",
                            candidates=" ".join(candidates), fallback=f"python{floor[0]}.{floor[1]}",
-                           numpy=versions.get("numpy", "?"))
+                           numpy=versions.get("numpy", "?"), dist_info="-".join(wheel.split("-")[:2]) + ".dist-info")
 
 
 def run_script(exercise: str, hidden_visibility: str) -> str:

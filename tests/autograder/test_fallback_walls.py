@@ -30,7 +30,6 @@ from _ag_helpers import HOSTILE, REPO, hostile_submission
 from _modes import grader_command, mode_folder, skip_reason
 
 from autograder import launcher
-from autograder.child import mounts
 
 FUNCTION_LIMIT, LOAD_LIMIT = 2, 3
 NO_SYS_ADMIN = ["setpriv", "--inh-caps=-sys_admin", "--bounding-set=-sys_admin", "--"]
@@ -280,8 +279,39 @@ def test_the_isolation_line_names_the_view():
     assert "mount namespace" not in launcher.describe("bwrap", {"landlock": 7, "seccomp": True, "view": {}})
 
 
-def test_the_hostile_files_are_numbered_as_given():
-    mine = sorted(n for n in os.listdir(HOSTILE) if re.match(r"h5[4-8]_", n))
-    assert mine == ["h54_shm_leak.py", "h55_msgqueue_spy.py", "h55_msgqueue_spy_reader.py", "h56_scratch_fill.py",
-                    "h57_chmod_scratch.py", "h58_stat_specs.py"]
-    assert mounts.SHARED_DIRS[0] == "/tmp"
+def test_without_an_ipc_namespace_the_neighbour_reads_the_queue(tmp_path):
+    """The control (no namespace, no seccomp, no hook): the probe works; only the other walls stop it."""
+    _need("fallback-root")
+    results = _grade("fallback-root", str(tmp_path), ["h55_msgqueue_spy.py", "h55_msgqueue_spy_reader.py"],
+                     {"KINEGRADE_NAMESPACES": "none"}, jobs=2)
+    assert "hello from the sender" in _printed(results[1], "msgqueue-spy")
+
+
+def test_gradescope_setup_makes_the_grader_and_kinelib_unreadable_to_the_sandbox_uids(tmp_path):
+    """setup.sh's permission lines, run on a venv: the grader, kinelib and the zip go-rwx, numpy still a+r."""
+    sys.path.insert(0, os.path.join(REPO, "tools"))
+    import gradescope_zip
+
+    wheel = "kinelib_course-0.1.0-py3-none-any.whl"
+    script = gradescope_zip.setup_script("ex01", wheel, {"numpy": "1"}, (3, 10))
+    lines = [line for line in script.splitlines() if line.startswith(("SITE=", "chmod -R go-rwx"))]
+    assert len(lines) == 2, script
+    venv, source = tmp_path / "venv", tmp_path / "source"
+    subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(venv)], check=True)
+    site = subprocess.run([str(venv / "bin" / "python"), "-I", "-c",
+                           "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
+                          capture_output=True, text=True, check=True).stdout.strip()
+    for part in ("autograder/specs/ex01/answers.py", "kinelib/transforms.py", "numpy/__init__.py",
+                 "kinelib_course-0.1.0.dist-info/RECORD"):
+        os.makedirs(os.path.dirname(os.path.join(site, part)), exist_ok=True)
+        with open(os.path.join(site, part), "w") as f:
+            f.write("x")
+    source.mkdir()
+    (source / wheel).write_bytes(b"zip")
+    subprocess.run(["chmod", "-R", "a+rX", str(venv), str(source)], check=True)
+    subprocess.run(["bash", "-c", "set -euo pipefail\nVENV=" + str(venv) + "\n" + "\n".join(lines)],
+                   cwd=source, check=True)
+    for hidden in ("autograder", "autograder/specs/ex01/answers.py", "kinelib", "kinelib_course-0.1.0.dist-info"):
+        assert stat.S_IMODE(os.stat(os.path.join(site, hidden)).st_mode) & 0o077 == 0, hidden
+    assert stat.S_IMODE(os.stat(source).st_mode) & 0o077 == 0
+    assert stat.S_IMODE(os.stat(os.path.join(site, "numpy", "__init__.py")).st_mode) & 0o004
