@@ -161,7 +161,7 @@ def harness_dir() -> str:
         os.chmod(folder, 0o755)
         for name in files:
             os.chmod(os.path.join(folder, name), 0o644)
-    atexit.register(shutil.rmtree, root, True)
+    atexit.register(remove_scratch, root)
     return root
 
 
@@ -443,14 +443,17 @@ def new_scratch(uid: int | None) -> str:
 
 
 def remove_scratch(path: str) -> None:
-    """Remove a scratch directory whatever the child did to it: ``chmod 0`` anywhere, links, FIFOs.
+    """Remove a scratch directory whatever the child did to it: ``chmod 0`` anywhere, links, FIFOs, depth.
 
     Only once nothing of the child runs.  Each folder is made ``u+rwx`` before
     it is opened (the grader owns it, or is root); entries are removed through
-    the folder's descriptor, and a symbolic link is removed, never followed.
+    the folder's descriptor, a symbolic link is removed, never followed, and
+    the walk holds two descriptors at most (it climbs back up by ``..``), so
+    no depth of folders stops it.
     """
     import stat
 
+    path = os.path.abspath(path)
     try:
         st = os.lstat(path)
     except FileNotFoundError:
@@ -458,37 +461,51 @@ def remove_scratch(path: str) -> None:
     if not stat.S_ISDIR(st.st_mode):
         os.unlink(path)
         return
-    parent = os.open(os.path.dirname(os.path.abspath(path)) or "/", os.O_RDONLY | os.O_DIRECTORY)
+    parent = os.open(os.path.dirname(path), os.O_RDONLY | os.O_DIRECTORY)
     try:
-        _remove_entry(parent, os.path.basename(os.path.abspath(path)))
+        _remove_tree(parent, os.path.basename(path))
     except OSError:
         pass
     finally:
         os.close(parent)
 
 
-def _remove_entry(parent: int, name: str, depth: int = 0) -> None:
-    """Remove ``name`` in the folder ``parent`` (a descriptor), a folder's content first."""
+def _open_folder(name: str, parent: int) -> int:
+    """Open the folder ``name`` in ``parent`` (a descriptor), made ``u+rwx`` first; never through a link."""
     import stat
 
-    st = os.lstat(name, dir_fd=parent)
-    if not stat.S_ISDIR(st.st_mode):
-        os.unlink(name, dir_fd=parent)
-        return
-    if depth > 200:        # deeper than any path the kernel resolves: leave it to the OS's cleanup
-        return
-    if stat.S_IMODE(st.st_mode) & 0o700 != 0o700:
+    if stat.S_IMODE(os.lstat(name, dir_fd=parent).st_mode) & 0o700 != 0o700:
         _owner_rwx(name, parent)
-    fd = os.open(name, os.O_RDONLY | os.O_DIRECTORY | os.O_NOFOLLOW, dir_fd=parent)
+    return os.open(name, os.O_RDONLY | os.O_DIRECTORY | os.O_NOFOLLOW, dir_fd=parent)
+
+
+def _remove_tree(top_parent: int, top: str) -> None:
+    """Depth first, without recursion: descend into the first folder left, climb back when one is empty."""
+    import stat
+
+    names = [top]                      # the folders from ``top`` down to the one open
+    fd = _open_folder(top, top_parent)
     try:
-        for entry in os.listdir(fd):
-            try:
-                _remove_entry(fd, entry, depth + 1)
-            except FileNotFoundError:
-                pass
+        while names:
+            child = None
+            for entry in os.listdir(fd):
+                if stat.S_ISDIR(os.lstat(entry, dir_fd=fd).st_mode):
+                    child = entry
+                    break
+                os.unlink(entry, dir_fd=fd)
+            if child is not None:
+                inner = _open_folder(child, fd)
+                os.close(fd)
+                fd = inner
+                names.append(child)
+                continue
+            name = names.pop()
+            up = os.open("..", os.O_RDONLY | os.O_DIRECTORY, dir_fd=fd) if names else os.dup(top_parent)
+            os.close(fd)
+            fd = up
+            os.rmdir(name, dir_fd=fd)
     finally:
         os.close(fd)
-    os.rmdir(name, dir_fd=parent)
 
 
 def _owner_rwx(name: str, parent: int | None = None) -> None:

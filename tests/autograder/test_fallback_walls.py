@@ -244,6 +244,24 @@ def test_remove_scratch_undoes_any_chmod_and_never_follows_a_link(tmp_path):
     launcher.remove_scratch(str(scratch))               # gone already: nothing to do
 
 
+def test_remove_scratch_takes_a_tree_deeper_than_any_path(tmp_path):
+    """3000 nested folders (a path of 6000 characters, past PATH_MAX), some mode 0 on the way."""
+    scratch = tmp_path / "kinegrade-deep"
+    scratch.mkdir()
+    fd = os.open(scratch, os.O_RDONLY | os.O_DIRECTORY)
+    for level in range(3000):
+        os.mkdir("d", dir_fd=fd)
+        inner = os.open("d", os.O_RDONLY | os.O_DIRECTORY, dir_fd=fd)
+        if level % 500 == 0:
+            os.close(os.open("f", os.O_WRONLY | os.O_CREAT, dir_fd=inner))
+            os.chmod(f"/proc/self/fd/{inner}", 0)
+        os.close(fd)
+        fd = inner
+    os.close(fd)
+    launcher.remove_scratch(str(scratch))
+    assert not os.path.lexists(scratch)
+
+
 def test_scratch_usage_counts_blocks_and_files_and_stops_at_the_cap(tmp_path):
     for k in range(5):
         (tmp_path / f"{k}.bin").write_bytes(b"\1" * 65536)
