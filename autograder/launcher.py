@@ -20,15 +20,24 @@ system; the audit hook inside is a tripwire and a second wall only.
     TCP, signals) and seccomp (no processes, no exec, no sockets), and when
     the grader is root each becomes a fresh unprivileged uid; rlimits; a
     scrubbed environment; a process group the grader kills as a whole, and
-    every process of the child's uid is killed when it is done.
+    every process of the child's uid is killed when it is done, its SysV IPC
+    objects removed.  As root, where the kernel allows it, the harness gives
+    its workers their own mount and IPC namespaces (``child/mounts.py``):
+    scratch a sized tmpfs, ``/tmp``, ``/var/tmp`` and ``/dev/shm`` empty, the
+    grader's directories covered.  Where it does not (Docker without
+    ``CAP_SYS_ADMIN``; an ordinary user), the grader measures the scratch
+    directory while a worker runs and stops it past its budget
+    (``supervisor.scratch_budget``); the report says which.
 
 When neither bubblewrap nor Landlock confines the child's files (an old kernel,
 no bubblewrap), the isolation is *weak*: every report says so and the journal
 of such a run is never trusted (see ``cli.py``).
 
-Set ``KINEGRADE_SANDBOX=fallback`` to force the fallback, and
+Set ``KINEGRADE_SANDBOX=fallback`` to force the fallback,
 ``KINEGRADE_WALLS=none`` to leave Landlock and seccomp out (weak isolation,
-said so everywhere): the tests do, to cover them.
+said so everywhere), and ``KINEGRADE_NAMESPACES=none`` to leave the
+fallback's namespaces out (a container without ``CAP_SYS_ADMIN``): the tests
+do, to cover them.
 """
 
 from __future__ import annotations
