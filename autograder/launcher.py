@@ -366,14 +366,17 @@ def _describe_view(view, landlock: int) -> list:
     """The fallback's file-system view as the harness reported it (``ready``), in the report's words."""
     if not isinstance(view, dict):
         return []
-    mib = f"{Limits.scratch_bytes / 2**20:g} MiB"
+    size, files = view.get("scratch_bytes"), view.get("scratch_files")
+    size = size if type(size) is int and size > 0 else Limits.scratch_bytes
+    files = files if type(files) is int and files > 0 else Limits.scratch_files
+    mib = f"{size / 2**20:g} MiB"
     if view.get("scratch_tmpfs"):
         parts = [f"own mount and IPC namespaces (scratch a {mib} tmpfs, private /tmp"
                  + (", the grader hidden)" if view.get("hidden") else ")")]
     else:
         why = str(view.get("problem") or "refused")[:120]
         parts = [f"no mount namespace here ({why}): scratch budget ({mib}, "
-                 f"{Limits.scratch_files} files) enforced by the grader"]
+                 f"{files} files) enforced by the grader"]
     if not view.get("hidden") and not landlock and grader_readable_by_others():
         parts.append("the grader's files are readable by other users (chmod -R go-rwx them)")
     return parts

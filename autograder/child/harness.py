@@ -233,15 +233,15 @@ def _private_view(request, scratch: str, read_roots) -> dict:
     root, bubblewrap gives its own, turned off); what was done goes into
     ``ready``, and where it was not, the grader enforces a disk budget instead.
     """
-    want = request.get("private_view")
+    want, limits = request.get("private_view"), request["limits"]
+    sizes = {"scratch_bytes": int(limits["scratch_bytes"]), "scratch_files": int(limits["scratch_files"])}
     if want is not True:
-        return {"namespaces": False, "scratch_tmpfs": False, "problem": str(want or "not asked for")[:200]}
-    limits = request["limits"]
+        return dict(sizes, namespaces=False, scratch_tmpfs=False, problem=str(want or "not asked for")[:200])
     view = mounts.private_view(scratch, int(limits["scratch_bytes"]), int(limits["scratch_files"]),
                                int(request["uid"]), hide=sorted(_hidden_paths(request.get("hidden", []))),
                                keep=read_roots)
     os.chdir(scratch)      # the tmpfs now mounted there, not the folder beneath it
-    return view
+    return dict(view, **sizes)
 
 
 def main(argv=None) -> None:
