@@ -620,7 +620,7 @@ class Child:
     output: object                 # the grader's own handle on the child's stdout/stderr file
     mode: str
     uid: int | None
-    scratch: str = ""
+    scratch: str = ""              # the grader's path of its scratch directory (set by the supervisor)
 
     def run(self, k: int, skip=(), quiet: bool = False) -> None:
         """Ask the harness to fork the worker of function ``k``."""
@@ -724,4 +724,4 @@ def start(scratch: str, request: bytes, n_functions: int, limits: Limits, uid: i
     finally:
         for fd in child_fds:
             os.close(fd)
-    return Child(proc, control_r, commands_w, [r for r, _ in channels], output, mode_, uid, scratch)
+    return Child(proc, control_r, commands_w, [r for r, _ in channels], output, mode_, uid)

@@ -317,6 +317,7 @@ def run(spec, sub, cases, limits, mode, results) -> RunInfo:
         except BaseException:
             launcher.remove_scratch(scratch)
             raise
+        child.scratch = scratch        # measured while a worker runs when no sized tmpfs holds it
         control = LineReader(child.control)
         try:
             remaining = _drive(child, control, remaining, results, limits, info, skip, printed)
