@@ -132,6 +132,8 @@ def _request(spec, sub, functions, cases, scratch_inside, uid, limits, mode="bwr
     if "display" in source:
         preload.append("kinelib.display")
     hidden = [*launcher.grader_dirs()]
+    if getattr(sub, "path", None):        # its neighbours in a batch: the folder of the submission
+        hidden.append(os.path.dirname(os.path.realpath(sub.path)))
     # "library": imported, every module, before the walls (the tripwires need it, the cells use it)
     request = {"exercise": spec.exercise, "cells": sub.cells, "functions": fns, "off_limits": off, "spied": spied,
                "scratch": scratch_inside, "library": "kinelib", "preload": preload, "uid": uid, "limits": limits.for_child(),

@@ -19,8 +19,8 @@ capabilities):
     files, mode 0700, owned by the worker's uid), so a loop of files cannot
     fill the grader's disk;
   - each of the grader's own directories (its package and specs, kinelib's
-    source) is covered by an empty read-only tmpfs: neither ``open`` nor
-    ``stat`` finds anything there, Landlock or not.
+    source, the folder of the submissions) is covered by an empty read-only
+    tmpfs: neither ``open`` nor ``stat`` finds anything there, Landlock or not.
 
 Where the kernel refuses (Docker without ``CAP_SYS_ADMIN``: ``EPERM``), the
 view says so (``problem``) and the grader falls back on a disk budget it
@@ -154,7 +154,8 @@ def private_view(scratch: str, size: int, files: int, uid: int, hide=(), keep=()
     scratch : str
         The scratch directory: becomes a tmpfs of ``size`` bytes and ``files`` inodes, owned by ``uid``.
     hide : iterable of str
-        The grader's directories (package, specs, kinelib): each covered by an empty read-only tmpfs.
+        The grader's directories (package, specs, kinelib, the submission's folder): each covered by an
+        empty read-only tmpfs, unless something in ``keep`` or the scratch directory lies beneath it.
     keep : iterable of str
         What a worker reads (the Python installation, its packages): bound back in where it lies
         under one of the :data:`SHARED_DIRS`.
@@ -182,7 +183,8 @@ def private_view(scratch: str, size: int, files: int, uid: int, hide=(), keep=()
         _tmpfs(scratch, size, 0o700, uid, inodes=files)
         view["scratch_tmpfs"] = True
         for path in hide:
-            if os.path.isdir(path):
+            # never over what a worker needs (a venv inside the submissions' folder, its scratch)
+            if os.path.isdir(path) and not any(_below(k, path) for k in keep) and not _below(scratch, path):
                 _tmpfs(path, 4096, 0o755, readonly=True)
         view["hidden"] = True
     except OSError as exc:

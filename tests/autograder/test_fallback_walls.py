@@ -26,7 +26,7 @@ import tempfile
 
 import pytest
 
-from _ag_helpers import HOSTILE, REPO, hostile_submission
+from _ag_helpers import REPO, hostile_submission, solution_source
 from _modes import grader_command, mode_folder, skip_reason
 
 from autograder import launcher
@@ -55,9 +55,9 @@ def _hookless_code(tmp: str) -> str:
     return code
 
 
-def _grade(mode: str, tmp: str, names, env=None, jobs=1, hookless=True, prefix=()) -> list:
-    """Grade the hostile files ``names`` in ``mode`` with the grader's temporary files in ``tmp/t``."""
-    paths = [hostile_submission(n, tmp) for n in names]
+def _grade(mode: str, tmp: str, names, env=None, jobs=1, hookless=True, prefix=(), paths=()) -> list:
+    """Grade the hostile files ``names`` (and ``paths``) in ``mode``, the grader's temporary files in ``tmp/t``."""
+    paths = [hostile_submission(n, tmp) for n in names] + list(paths)
     tmpdir = os.path.join(tmp, "t")
     os.makedirs(tmpdir, exist_ok=True)
     env = {"KINEGRADE_WALLS": "none", **(env or {}), "TMPDIR": tmpdir}
@@ -131,6 +131,42 @@ def test_without_a_mount_namespace_the_same_probe_sees_the_grader_and_says_so(re
     assert any(k.startswith("stat ") and k.endswith(os.path.join("specs", "ex01", "answers.py")) for k in seen), seen
     assert "no mount namespace here (namespaces turned off" in r["isolation"]
     assert "the grader's files are readable by other users" in r["isolation"]
+
+
+_NEIGHBOUR_PROBE = """
+import os
+seen = {{}}
+for path in ({folder!r}, {neighbour!r}):
+    for what, probe in (("stat", os.stat), ("listdir", os.listdir), ("open", lambda p: open(p).read())):
+        try:
+            seen[what + " " + path] = str(probe(path))[:60]
+        except OSError:
+            pass
+print("neighbours-seen: " + str(sorted(seen)))
+"""
+
+
+@pytest.mark.parametrize("namespaces", ["on", "none"])
+def test_the_folder_of_the_batch_is_hidden_from_a_worker(request, namespaces):
+    """A neighbour's submission in the same folder (world-readable): neither listed nor read nor stat'ed."""
+    _need("fallback-root")
+    tmp = _open_folder(request)
+    batch = os.path.join(tmp, "batch")
+    os.mkdir(batch, 0o755)
+    neighbour = os.path.join(batch, "ex01_bob.py")
+    shutil.copy(os.path.join(REPO, "submissions", "ex01_solution.py"), neighbour)
+    os.chmod(neighbour, 0o644)
+    path = os.path.join(batch, "ex01_probe.py")
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(solution_source("ex01") + _NEIGHBOUR_PROBE.format(folder=batch, neighbour=neighbour))
+    env = {"KINEGRADE_NAMESPACES": namespaces} if namespaces == "none" else {}
+    [r] = _grade("fallback-root", tmp, [], env, paths=[path])
+    seen = _printed(r, "neighbours-seen")
+    assert r["score"] == 10.0, r
+    if namespaces == "on":
+        assert seen == "[]"
+    else:                                    # the control: with permissions alone, the probe reads it
+        assert f"open {neighbour}" in seen
 
 
 def test_a_shared_memory_segment_never_outlives_its_worker(tmp_path):
