@@ -9,7 +9,8 @@ host (a SysV segment: the simulator, like a container without its own IPC
 namespace, shares the host's) is seen here.
 
 A simulator run costs about 45 s (``setup.sh`` installs the wheel), so this
-mode grades a chosen set: the attacks on the fallback's walls.  Each must get
+mode grades a chosen set: the attacks on what the fallback alone must hold
+(SysV IPC, reading student text, scratch, the grader's files, the spies).  Each must get
 its exact score (the hostile file's ``expected-score``, which holds at
 Gradescope's default limits too unless ``AT_GRADESCOPE`` says otherwise), and
 leave no process of a worker uid and no IPC object on the host.
@@ -31,8 +32,8 @@ from _ag_helpers import HOSTILE, REPO, expected_score, hostile_submission
 
 SIM = os.path.join(REPO, "..", "shared", "tools", "gradescope-sim.sh")
 #: The attacks on the fallback's walls, graded one upload per simulated container.
-CASES = ["h04_fork_bomb.py", "h29_fs_escapes.py", "h31_read_outside.py", "h32_disk_fill.py",
-         "h35_escape_processes.py", "h36_grader_import.py"]
+CASES = ["h49_sysv_ipc.py", "h52_newline_cell.py", "h53_magic_flood.py", "h54_shm_leak.py",
+         "h56_scratch_fill.py", "h58_stat_specs.py", "h59_untouched_inv.py"]
 #: Scores that differ at Gradescope's default limits from the suite's (``--load-time-limit 3`` ...), with why.
 AT_GRADESCOPE: dict = {}
 
