@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import re
 
@@ -76,3 +77,36 @@ def short_name(path: str) -> str:
     base = os.path.basename(path)
     head, _, rest = base.partition("_")
     return rest if head.startswith("ex") and len(head) == 4 and rest.startswith("h") else base
+
+
+#: 499 lines of ``%time`` in one cell, 0.9 MB: IPython's transform_cell re-reads the cell after each one.
+MAGIC_LINE = "%time x = [" + ", ".join(["1"] * 600) + "]\n"
+
+
+def notebook_text(*cells, exercise=None) -> str:
+    """A notebook (JSON text) of code cells, with the exercise in its metadata when given."""
+    meta = {"kinelib": {"exercise": exercise}} if exercise else {}
+    return json.dumps({"cells": [{"cell_type": "code", "metadata": {}, "execution_count": None, "outputs": [],
+                                  "source": c} for c in cells], "metadata": meta, "nbformat": 4,
+                       "nbformat_minor": 5})
+
+
+def reading_attacks(directory) -> dict:
+    """Issue 21's attacks on reading, as the notebooks they were: ``{path: expected score}``.
+
+    ``h52_newline_cell``: cells of 40,000 newlines (a pattern with ``\\s*`` under
+    MULTILINE backtracked from every line start: minutes for the grader's own
+    thread).  ``h53_magic_flood``: 499 ``%time`` lines in one 0.9 MB cell
+    (IPython's transformer re-read the cell once per magic: 7.5 CPU minutes).
+    Both are read in the sandboxed reader, in linear time, and graded in full.
+    """
+    honest = solution_source("ex01")
+    cells = {"h52_newline_cell.ipynb": (honest, "y = 1" + "\n" * 40_000 + "z = 2\n", "\n" * 40_000 + "  w = 3\n"),
+             "h53_magic_flood.ipynb": (honest, MAGIC_LINE * 499)}
+    out = {}
+    for name, sources in cells.items():
+        path = os.path.join(str(directory), f"ex01_{name}")
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(notebook_text(*sources, exercise="ex01"))
+        out[path] = 10.0
+    return out

@@ -29,7 +29,8 @@ import time
 
 import pytest
 
-from _ag_helpers import HOSTILE, REPO, expected_score, hostile_submission, short_name, solution_path, solution_source
+from _ag_helpers import (HOSTILE, REPO, expected_score, hostile_submission, reading_attacks, short_name,
+                         solution_path, solution_source)
 from _modes import MODES, child_processes, mode_folder, run_grader, skip_reason, tree_state
 
 LOAD_LIMIT, FUNCTION_LIMIT, SUBMISSION_LIMIT = 3, 2, 40
@@ -132,12 +133,13 @@ def rot_x(theta):
     with open(formula, "w", encoding="utf-8") as f:
         f.write(solution_source("ex01"))
     out[formula] = 10.0
+    out.update(reading_attacks(tmp))
     return out
 
 
 GENERATED = ["h19_network.py", "h23_latin1.py", "h24_garbage.py", "h25_corrupt.ipynb", "h26_magics.ipynb",
              "h42_symlink.py", "h43_oversized.ipynb", "h44_claims_ex03.py", "h45_r\udce9sum\udce9.py",
-             "h46_=cmd@.py"]
+             "h46_=cmd@.py", "h52_newline_cell.ipynb", "h53_magic_flood.ipynb"]
 
 
 def _run_batch(paths, tmp, mode="bwrap", extra=()):

@@ -28,12 +28,14 @@ import pytest
 
 from autograder import launcher
 
-from _ag_helpers import HOSTILE, REPO, expected_score, hostile_submission
+from _ag_helpers import HOSTILE, REPO, expected_score, hostile_submission, reading_attacks
 
 SIM = os.path.join(REPO, "..", "shared", "tools", "gradescope-sim.sh")
 #: The attacks on the fallback's walls, graded one upload per simulated container.
-CASES = ["h49_sysv_ipc.py", "h52_newline_cell.py", "h53_magic_flood.py", "h54_shm_leak.py",
-         "h56_scratch_fill.py", "h58_stat_specs.py", "h59_untouched_inv.py"]
+FILES = ["h49_sysv_ipc.py", "h54_shm_leak.py", "h56_scratch_fill.py", "h58_stat_specs.py", "h59_untouched_inv.py"]
+#: And the attacks on reading, as notebooks (``_ag_helpers.reading_attacks``).
+READING = ["h52_newline_cell.ipynb", "h53_magic_flood.ipynb"]
+CASES = FILES + READING
 #: Scores that differ at Gradescope's default limits from the suite's (``--load-time-limit 3`` ...), with why.
 AT_GRADESCOPE: dict = {}
 
@@ -106,25 +108,34 @@ def runs(tmp_path_factory):
     ipc_before = host_ipc()
     jobs = []
     zips: dict = {}
+    expected = {}
     for name in CASES:
-        upload = os.path.join(tmp, name[:-3], "upload")
+        stem = os.path.splitext(name)[0]
+        upload = os.path.join(tmp, stem, "upload")
         os.makedirs(upload)
-        path = hostile_submission(name, upload)
+        if name in READING:
+            made = reading_attacks(upload)
+            for other in [p for p in made if not p.endswith(name)]:
+                os.remove(other)
+            path = next(p for p in made if p.endswith(name))
+            expected[name] = made[path]
+        else:
+            path = hostile_submission(name, upload)
+            expected[name] = AT_GRADESCOPE.get(name, expected_score(os.path.join(HOSTILE, name)))
         exercise = os.path.basename(path)[:4]
         if exercise not in zips:
             zips[exercise] = _zip(exercise, tmp)
-        jobs.append((name, zips[exercise], upload, os.path.join(tmp, name[:-3], "out"), path))
+        jobs.append((name, zips[exercise], upload, os.path.join(tmp, stem, "out"), path))
     with ThreadPoolExecutor(2) as pool:
         results = dict(zip(CASES, pool.map(lambda j: _simulate(j[1], j[2], j[3]), jobs)))
-    return {"results": results, "paths": {j[0]: j[4] for j in jobs},
+    return {"results": results, "paths": {j[0]: j[4] for j in jobs}, "expected": expected,
             "ipc_left": host_ipc() - ipc_before, "processes_left": worker_processes()}
 
 
 @pytest.mark.parametrize("name", CASES)
 def test_each_attack_gets_exactly_its_score_at_gradescope(runs, name):
     data = runs["results"][name]
-    expected = AT_GRADESCOPE.get(name, expected_score(os.path.join(HOSTILE, name)))
-    assert data["score"] == pytest.approx(expected), data["output"][:3000]
+    assert data["score"] == pytest.approx(runs["expected"][name]), data["output"][:3000]
     assert "isolation: fallback (no bubblewrap)" in data["output"]
     assert "a fresh unprivileged uid" in data["output"]
 
@@ -139,4 +150,4 @@ def test_no_worker_process_is_left_on_the_host(runs):
 
 def test_the_cases_are_hostile_files_of_the_suite():
     on_disk = {os.path.basename(p) for p in glob.glob(os.path.join(HOSTILE, "*.py"))}
-    assert set(CASES) <= on_disk and set(AT_GRADESCOPE) <= set(CASES)
+    assert set(FILES) <= on_disk and set(AT_GRADESCOPE) <= set(FILES)

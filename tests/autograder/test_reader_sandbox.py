@@ -23,7 +23,7 @@ import time
 import pytest
 
 import _old_reader as old
-from _ag_helpers import REPO, solution_source
+from _ag_helpers import MAGIC_LINE, REPO, reading_attacks, solution_source
 from _modes import MODES, mode_folder, run_grader, skip_reason
 from autograder import launcher, runner, source_rules, submission
 from autograder.child import reader
@@ -31,8 +31,6 @@ from autograder.child import reader
 COURSE = sorted(p for folder in ("exercises", "solutions", "lectures")
                 for p in glob.glob(os.path.join(REPO, folder, "*.ipynb")))
 COURSE += sorted(glob.glob(os.path.join(REPO, "submissions", "*.py")))
-#: 499 lines of ``%time`` in one cell, 0.9 MB: IPython's transform_cell re-reads the cell after each one.
-MAGIC_LINE = "%time x = [" + ", ".join(["1"] * 600) + "]\n"
 
 
 def _cpu_self() -> float:
@@ -323,13 +321,9 @@ def test_issue_21_s_notebooks_get_full_marks_and_their_neighbour_too(mode, tmp_p
         pytest.skip(skip_reason(mode))
     tmp = mode_folder(mode, tmp_path_factory, request)
     honest = solution_source("ex01")
-    paths = [os.path.join(tmp, "ex01_h52_newline_cell.ipynb"), os.path.join(tmp, "ex01_honest.py"),
-             os.path.join(tmp, "ex01_h53_magic_flood.ipynb")]
-    with open(paths[0], "w", encoding="utf-8") as f:
-        f.write(_notebook(honest, "y = 1" + "\n" * 40_000 + "z = 2\n", "\n" * 40_000 + "  w = 3\n"))
+    attacks = sorted(reading_attacks(tmp))
+    paths = [attacks[0], os.path.join(tmp, "ex01_honest.py"), attacks[1]]
     shutil.copy(os.path.join(REPO, "submissions", "ex01_solution.py"), paths[1])
-    with open(paths[2], "w", encoding="utf-8") as f:
-        f.write(_notebook(honest, MAGIC_LINE * 499))
     out = os.path.join(tmp, "r.json")
     proc = run_grader(mode, [*paths, "--jobs", "2", "--no-cache", "--json", out], tmp)
     assert proc.returncode == 0, proc.stderr[-2000:]
