@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 
 from . import launcher
 from .child import wire
+from .child.codeswap import RECORD_FAILED
 from .child.harness import WALLS_FAILED
 
 #: The most bytes read from one channel before the grader stops listening to it.
@@ -53,6 +54,8 @@ class LineReader:
             nl = self.buffer.find(b"\n")
             if nl >= 0:
                 line, self.buffer = self.buffer[:nl], self.buffer[nl + 1:]
+                if not line:     # a used line starts with a newline of its own (codeswap.used_line)
+                    continue
                 obj = wire.parse_line(line)
                 if obj is not None:
                     return obj
@@ -95,6 +98,7 @@ class RunInfo:
     cells_done: bool = False
     cells: list = field(default_factory=list)
     ignored: dict = field(default_factory=dict)     # {function: lines on its channel that were ignored}
+    watched: frozenset | None = None                # the names a used line may carry (None: any)
 
 
 def _unit_name(cells, unit: str, line: int | None = None) -> str:
@@ -174,10 +178,13 @@ def _exit_reason(status, limits) -> str:
         return f"its process ran past its CPU budget ({limits.function_seconds:g} s) and was stopped"
     if code < 0:
         return f"its process was killed by signal {-code} (a crash, or the memory limit)"
+    if code == RECORD_FAILED:
+        return ("its process replaced its result channel (descriptor 3), where the grader records the "
+                "ruled-out calls, and was stopped: no credit")
     return f"its process exited (status {code}) during this call (os._exit?)"
 
 
-def _store_case(case_results, ev, defined) -> bool:
+def _store_case(case_results, ev, defined, watched=None) -> bool:
     """Store one case line; False when it is not one the worker may send (then it is ignored)."""
     k = ev.get("case")
     if type(k) is not int or not 0 <= k < len(case_results) or case_results[k].value is not None \
@@ -190,15 +197,39 @@ def _store_case(case_results, ev, defined) -> bool:
         return True
     c.value = wire.read_value(raw)
     used = ev.get("used")
-    c.used = [wire.clean_text(u, 80, False) for u in used if isinstance(u, str)][:10] if isinstance(used, list) else []
+    for name in used[:MAX_USED] if isinstance(used, list) else []:
+        _add_used(c, name, watched)      # added to what the channel's used lines said: never removes one
     return True
+
+
+#: The most names kept for one case (each at most once); with a ``watched`` set, that set's size.
+MAX_USED = 10
+
+
+def _add_used(c, name, watched) -> bool:
+    """Add ``name`` to case ``c``'s ruled-out calls; False when it is not a name that may be there."""
+    if not isinstance(name, str) or watched is not None and name not in watched:
+        return False
+    name = wire.clean_text(name, 80, False)
+    if name not in c.used:
+        if len(c.used) >= (MAX_USED if watched is None else max(MAX_USED, len(watched))):
+            return False
+        c.used.append(name)
+    return True
+
+
+def _answering(case_results):
+    """The case a worker is answering: the first without a value or reason yet (else the last)."""
+    return next((c for c in case_results if c.value is None and c.reason is None),
+                case_results[-1] if case_results else None)
 
 
 class _Worker:
     """Reading one function's channel: its ``loaded`` line, its cases, ``budget``, ``done``."""
 
-    def __init__(self, child, k, case_results, limits):
+    def __init__(self, child, k, case_results, limits, watched=None):
         self.reader = LineReader(child.channels[k])
+        self.watched = watched
         self.cases = case_results
         self.limits = limits
         self.loaded = None
@@ -233,14 +264,30 @@ class _Worker:
                 self.defined = ev.get("defined") is True
                 deadline = time.monotonic() + lim.wall_factor * lim.function_seconds + 5
             elif kind == "case" and self.loaded is not None and not self.finished:
-                if not _store_case(self.cases, ev, self.defined):
+                if not _store_case(self.cases, ev, self.defined, self.watched):
                     self.ignored += 1
+            elif kind == "used":
+                self._used(ev.get("name"))
             elif kind == "budget" and self.loaded is not None and not self.finished:
                 self.over_budget = True
             elif kind == "done" and self.loaded is not None and not self.finished:
                 self.finished = True
             else:
                 self.ignored += 1
+
+    def _used(self, name) -> None:
+        """A spy or tripwire fired (its own write, see codeswap.open_record): the answering case has it.
+
+        After ``loaded`` (whatever came after it: a forged ``done`` or case line
+        does not end the record), the name goes to the case being answered;
+        before it, a call in the cells, it counts for no case, as an honest
+        notebook may check its answer with ``np.linalg.inv`` in a cell.
+        """
+        case = _answering(self.cases) if self.loaded is not None else None
+        if isinstance(name, str) and (self.watched is None or name in self.watched) and case is None:
+            return
+        if case is None or not _add_used(case, name, self.watched):
+            self.ignored += 1
 
     def close(self):
         self.ignored += self.reader.malformed
@@ -267,7 +314,8 @@ def _cpu_killed(status, cpu: float, limits) -> bool:
 
 def run(spec, sub, cases, limits, mode, results) -> RunInfo:
     """Run the submission in the sandbox until every function has results or a reason."""
-    info = RunInfo(cells=sub.cells)
+    info = RunInfo(cells=sub.cells, watched=frozenset(n for g in spec.functions
+                                                      for n in (*g.off_limits, *g.forbidden_calls)))
     remaining = [g.name for g in spec.functions]
     skip: list = []
     printed = False
@@ -317,7 +365,7 @@ def _drive(child, control, remaining, results, limits, info, skip, printed) -> l
     info.walls = info.walls or walls
     for k, name in enumerate(remaining):
         child.run(k, skip, quiet=printed or k > 0)
-        worker = _Worker(child, k, results[name], limits)
+        worker = _Worker(child, k, results[name], limits, info.watched)
         try:
             how = worker.read()
         finally:
@@ -363,6 +411,10 @@ def _drive(child, control, remaining, results, limits, info, skip, printed) -> l
             info.notes.append(why)
             fail_missing(results[name], why)
             continue
+        if worker.loaded is not None and type(status) is int and status >= 0 and os.WIFEXITED(status) \
+                and os.WEXITSTATUS(status) == RECORD_FAILED:
+            for c in results[name]:      # the record of its calls is incomplete: no case counts
+                c.value, c.reason = None, _exit_reason(status, limits)
         if worker.loaded is None:
             fail_missing(results[name], "its process ended while running the cells: "
                           + _exit_reason(status, limits))

@@ -9,11 +9,12 @@ calls) now goes through the new code.
 
 from __future__ import annotations
 
+import os
 import sys
 import types
 
-__all__ = ["ReferenceOffLimits", "USED", "WATCHED", "Spies", "forwarding_code", "install_tripwires",
-           "install_spies", "python_function"]
+__all__ = ["ReferenceOffLimits", "USED", "WATCHED", "RECORD_FAILED", "Spies", "forwarding_code", "install_tripwires",
+           "install_spies", "open_record", "python_function", "used_line"]
 
 #: The tripwired names called since the harness last cleared it.
 USED: set = set()
@@ -29,6 +30,23 @@ WATCHED: dict = {}
 # untouched ``inv`` that a student could call).
 _RECORD = "\x00kinegrade:record"
 _ORIGINAL = "\x00kinegrade:original"
+# ... and what a worker's forwarders write with (:func:`open_record`): each is a constant of the code.
+_WRITE, _FSTAT, _EXIT, _FD, _LINE, _LEN, _SAME, _IDENT, _SPAN, _STATUS, _OSERROR = (
+    f"\x00kinegrade:{n}" for n in ("write", "fstat", "exit", "fd", "line", "len", "same", "ident", "span", "status",
+                                    "oserror"))
+
+# Bound when this module is imported (in the harness, before any student code): a forwarder holds
+# these objects themselves, so a student's ``os.write = ...`` changes nothing it does.
+_os_write, _os_fstat, _os_exit = os.write, os.fstat, os._exit
+
+#: Exit status of a worker whose record of ruled-out calls could not be written to its own channel
+#: (its descriptor 3 was replaced): the grader gives the function no credit.
+RECORD_FAILED = 71
+#: Every forwarder this process installed, so that :func:`open_record` can rebuild it:
+#: ``[(function, dotted name, what it calls, number of free variables)]`` (what it calls is the
+#: original of a spy, or None for a tripwire).  In install order: a later spy's original may be a
+#: copy of an earlier forwarder.
+_FORWARDERS: list = []
 
 #: The compiled routines under numpy's general inverses (gufuncs and LAPACK calls): spying on the
 #: Python function alone leaves them callable as ``numpy.linalg._umath_linalg.inv(T)``.  Their module
@@ -54,7 +72,7 @@ def _with_constants(code, constants: dict):
     return code.replace(co_consts=consts)
 
 
-def forwarding_code(call: str, n_free: int, label: str, constants: dict | None = None):
+def forwarding_code(call: str, n_free: int, label: str, constants: dict | None = None, prelude=()):
     """A code object whose function returns ``call`` (an expression over ``args``, ``kwargs``).
 
     It has ``n_free`` free variables, so it can replace the ``__code__`` of any
@@ -62,7 +80,11 @@ def forwarding_code(call: str, n_free: int, label: str, constants: dict | None =
     it) stays the same, only its behaviour changes.  ``constants`` maps string
     literals of ``call`` to the objects the code holds in their place (called
     as ``"placeholder"(...)``): reaching them takes reading ``__code__``.
+    ``prelude`` (lines of statements) runs first; the whole body is then given
+    one line number, so that a trace function, which can only jump to the start
+    of a line, cannot jump over any part of it.
     """
+    import ast
     import warnings
 
     free = [f"_free{k}" for k in range(n_free)]
@@ -70,11 +92,17 @@ def forwarding_code(call: str, n_free: int, label: str, constants: dict | None =
     lines += ["    def _forward(*args, **kwargs):"]
     if free:
         lines += [f"        ({', '.join(free)},)"]
+    lines += [f"        {line}" for line in prelude]
     lines += [f"        return {call}", "    return _forward"]
+    tree = ast.parse("\n".join(lines), label)
+    forward = tree.body[0].body[-2]
+    for node in ast.walk(forward):
+        if hasattr(node, "lineno"):
+            node.lineno = node.end_lineno = forward.lineno
     namespace: dict = {}
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", SyntaxWarning)     # "'str' object is not callable": a placeholder
-        exec(compile("\n".join(lines), label, "exec"), namespace)
+        exec(compile(tree, label, "exec"), namespace)
     code = namespace["_outer"]().__code__
     return _with_constants(code, constants) if constants else code
 
@@ -83,6 +111,54 @@ def _tripwire(name, args, kwargs):
     USED.add(name)
     raise ReferenceOffLimits(f"{name} is kinelib's version of a function you are asked to write; "
                              f"it is off limits here")
+
+
+def used_line(dotted: str) -> bytes:
+    """The line a worker's forwarder writes for ``dotted``: it starts with a newline of its own.
+
+    The leading newline ends whatever partial line the student may have left
+    on the channel (``os.write(3, b'{"x": "')``), which would otherwise swallow
+    this one into a malformed line; the grader skips empty lines.
+    """
+    import json
+
+    return b"\n" + json.dumps({"event": "used", "name": dotted}).encode("ascii") + b"\n"
+
+
+def _recording(channel) -> list:
+    """In a worker (``channel``: ``(fd, (inode, device))``), the statements that write the call's line.
+
+    They come before the call: when the descriptor is not the channel any more
+    (checked by inode and device before and after the write), when it is
+    closed (``os.fstat`` raises) or the write is short, the process ends
+    (:data:`RECORD_FAILED`) and the call never runs.  An exception other than
+    ``OSError`` (the budget's, a student's signal handler's) goes on as it is,
+    without the call.  Outside a worker (``None``): nothing.
+    """
+    if channel is None:
+        return []
+    check = f"{_SAME!r}({_FSTAT!r}({_FD!r}), {_SPAN!r}) != {_IDENT!r}"
+    return ["try:",
+            f"    if {check} or {_WRITE!r}({_FD!r}, {_LINE!r}) != {_LEN!r} or {check}:",
+            f"        {_EXIT!r}({_STATUS!r})",
+            f"except {_OSERROR!r}:",
+            f"    {_EXIT!r}({_STATUS!r})"]
+
+
+def _channel_constants(dotted: str, channel) -> dict:
+    """The objects behind the placeholders of :func:`_recording`, bound now (never looked up later)."""
+    if channel is None:
+        return {}
+    fd, ident = channel
+    line = used_line(dotted)
+    return {_WRITE: _os_write, _FSTAT: _os_fstat, _EXIT: _os_exit, _FD: fd, _LINE: line, _LEN: len(line),
+            _SAME: tuple.__getitem__, _SPAN: slice(1, 3), _IDENT: ident, _STATUS: RECORD_FAILED,
+            _OSERROR: OSError}
+
+
+def _tripwire_code(dotted: str, n_free: int, channel=None):
+    return forwarding_code(f"{_RECORD!r}({dotted!r}, args, kwargs)", n_free, "<kinegrade tripwire>",
+                           {_RECORD: _tripwire, **_channel_constants(dotted, channel)}, _recording(channel))
 
 
 def install_tripwires(dotted_names) -> list:
@@ -102,11 +178,12 @@ def install_tripwires(dotted_names) -> list:
             continue
         if isinstance(fn, types.FunctionType):
             ORIGIN_FILES.add(fn.__code__.co_filename)
-            fn.__code__ = forwarding_code(f"{_RECORD!r}({dotted!r}, args, kwargs)", len(fn.__code__.co_freevars),
-                                          "<kinegrade tripwire>", {_RECORD: _tripwire})
+            n_free = len(fn.__code__.co_freevars)
+            fn.__code__ = _tripwire_code(dotted, n_free)
+            _FORWARDERS.append((fn, dotted, None, n_free))
         else:
-            def stand_in(*args, _name=dotted, **kwargs):
-                return _tripwire(_name, args, kwargs)
+            stand_in = types.FunctionType(_tripwire_code(dotted, 0), {}, attr)
+            _FORWARDERS.append((stand_in, dotted, None, 0))
             for mod in list(sys.modules.values()):
                 if getattr(mod, "__name__", "").startswith("kinelib") and getattr(mod, attr, None) is fn:
                     setattr(mod, attr, stand_in)
@@ -149,7 +226,7 @@ def _record(name):
     USED.add(name)
 
 
-def _spy_code(dotted: str, original, n_free: int):
+def _spy_code(dotted: str, original, n_free: int, channel=None):
     """A forwarder that records ``dotted`` and calls ``original``; both are constants of its code.
 
     The original is held nowhere else: not in a module global, not in a
@@ -158,10 +235,14 @@ def _spy_code(dotted: str, original, n_free: int):
     ``__code__``, which the audit hook refuses for every function in
     :data:`WATCHED`; a frame's ``f_code`` (from a callback run inside the
     spied call) and the ``gc`` walkers are the same kind of introspection: the
-    walkers are refused, frames are out of scope here.
+    walkers are refused, frames are out of scope here.  In a worker
+    (``channel``) it writes its line to the result channel before anything
+    else (:func:`_recording`).
     """
     call = f"({_RECORD!r}({dotted!r}), {_ORIGINAL!r}(*args, **kwargs))[1]"
-    return forwarding_code(call, n_free, "<kinegrade spy>", {_RECORD: _record, _ORIGINAL: original})
+    return forwarding_code(call, n_free, "<kinegrade spy>",
+                           {_RECORD: _record, _ORIGINAL: original, **_channel_constants(dotted, channel)},
+                           _recording(channel))
 
 
 def _spy_on(fn, dotted: str):
@@ -174,6 +255,7 @@ def _spy_on(fn, dotted: str):
     original = types.FunctionType(fn.__code__, fn.__globals__, fn.__name__, fn.__defaults__, fn.__closure__)
     original.__kwdefaults__ = fn.__kwdefaults__
     fn.__code__ = _spy_code(dotted, original, len(fn.__code__.co_freevars))
+    _FORWARDERS.append((fn, dotted, original, len(fn.__code__.co_freevars)))
     WATCHED[id(fn)] = fn
     WATCHED[id(original)] = original
 
@@ -187,6 +269,7 @@ def _spy_on_routine(module_name: str, attr: str, dotted: str):
     stand_in = types.FunctionType(_spy_code(dotted, routine, 0), {}, attr)
     stand_in.__qualname__ = attr
     stand_in.__doc__ = getattr(routine, "__doc__", None)
+    _FORWARDERS.append((stand_in, dotted, routine, 0))
     setattr(module, attr, stand_in)
     WATCHED[id(stand_in)] = stand_in
     return module, routine
@@ -209,6 +292,33 @@ def _spy_everything(dotted: str, import_missing: bool) -> list:
         if done is not None:
             swaps.append(("attr", done[0], attr, done[1]))
     return swaps
+
+
+def open_record(fd: int) -> tuple:
+    """In a worker, before any student code: every forwarder also writes its call to channel ``fd``.
+
+    A spy or tripwire that fires writes ``{"event": "used", "name": ...}``
+    (:func:`used_line`) to the worker's result channel before the call goes on.
+    A line written to a pipe cannot be taken back, so what the student's code
+    does to :data:`USED` afterwards changes nothing the grader reads.  The
+    write, ``fstat``, ``_exit``, the descriptor and the channel's identity
+    (inode, device, recorded now) are constants of each forwarder's code,
+    rebuilt here; none is looked up when it fires.  Returns the identity.
+    """
+    ident = tuple.__getitem__(_os_fstat(fd), slice(1, 3))
+    channel = (fd, ident)
+    rebuilt, old = {}, []
+    for fn, dotted, calls, n_free in _FORWARDERS:
+        if calls is None:
+            new = _tripwire_code(dotted, n_free, channel)
+        else:
+            if isinstance(calls, types.FunctionType) and id(calls.__code__) in rebuilt:
+                calls.__code__ = rebuilt[id(calls.__code__)]     # a copy of an earlier forwarder
+            new = _spy_code(dotted, calls, n_free, channel)
+        old.append(fn.__code__)                   # kept alive: its id stays its own
+        rebuilt[id(fn.__code__)] = new
+        fn.__code__ = new
+    return ident
 
 
 def install_spies(dotted_names) -> list:
@@ -241,6 +351,7 @@ class Spies:
 
     def __enter__(self) -> set:
         self.watched = dict(WATCHED)
+        self.forwarders = list(_FORWARDERS)
         try:
             for dotted in self.names:
                 self.swapped += _spy_everything(dotted, import_missing=True)
@@ -259,4 +370,5 @@ class Spies:
         self.swapped.clear()
         WATCHED.clear()
         WATCHED.update(self.watched)
+        _FORWARDERS[:] = self.forwarders
         return False

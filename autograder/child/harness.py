@@ -338,6 +338,7 @@ def worker(request, k, channel, walls, read_roots, protected, command) -> None:
     if walls.ruleset is not None:
         walls.ruleset.restrict_self()
     channel = _close_all_but(channel)
+    codeswap.open_record(channel)    # from here every spy and tripwire also writes to the channel
     if walls.seccomp:
         install_seccomp()
     signal.signal(signal.SIGPROF, _budget)
