@@ -5,6 +5,14 @@ the student's kernel for the self-check's spies.  Replacing ``fn.__code__``
 changes what the function object does without changing the object, so every
 route to it (aliases, ``from kinelib import rot_z``, kinelib's own internal
 calls) now goes through the new code.
+
+In a worker the record of a call is the operating system's, not :data:`USED`:
+student code runs in the same process and can empty any Python set.  Once the
+worker has its result channel (:func:`open_record`), each forwarder writes
+``{"event": "used", "name": ...}`` to it before the call goes on, with
+``os.write``, ``os.fstat`` and ``os._exit`` held as constants of its code; a
+line written to a pipe cannot be taken back.  :data:`USED` stays for the
+self-check (:class:`Spies`) and the case line's own list, a courtesy.
 """
 
 from __future__ import annotations
@@ -322,7 +330,7 @@ def open_record(fd: int) -> tuple:
 
 
 def install_spies(dotted_names) -> list:
-    """Record every call of these library functions in :data:`USED`; they still work.
+    """Record every call of these library functions (:data:`USED`; a worker's channel too); they still work.
 
     For the calls a task rules out (``Graded.forbidden_calls``): judged by what
     runs while the graded function runs, never by a name in the source.  A
