@@ -249,7 +249,12 @@ def _in_filtered_fork(checks) -> dict:
         try:
             os.close(r)
             walls.install_seccomp()
-            os.write(w, json.dumps(checks()).encode())
+            try:
+                answer = checks()
+            except BaseException:  # noqa: BLE001 - said to the parent, which fails with it
+                import traceback
+                answer = {"error": traceback.format_exc()[-3000:]}
+            os.write(w, json.dumps(answer).encode())
         finally:
             os._exit(0)
     os.close(w)
@@ -259,7 +264,9 @@ def _in_filtered_fork(checks) -> dict:
     os.close(r)
     os.waitpid(pid, 0)
     assert data, "the filtered child died before it reported"
-    return json.loads(data)
+    answer = json.loads(data)
+    assert "error" not in answer, answer["error"]
+    return answer
 
 
 def libc_syscall(nr: int, *args) -> int:
