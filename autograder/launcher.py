@@ -51,7 +51,7 @@ import subprocess
 import sys
 import tempfile
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from .child.walls import landlock_abi as _landlock_abi
 from .child.walls import seccomp_supported
@@ -634,6 +634,29 @@ class Child:
     mode: str
     uid: int | None
     scratch: str = ""              # the grader's path of its scratch directory (set by the supervisor)
+    inputs: list = field(default_factory=list)   # one write end per function: its cases, after its cells
+    payloads: list = field(default_factory=list)  # what goes down each of them (set by the supervisor)
+
+    def send_cases(self, k: int, payload: bytes) -> None:
+        """Give worker ``k`` its cases (once its cells have run), from a thread: a worker that never
+        reads them cannot block the grader.  The pipe is closed after, so the worker sees its end."""
+        import threading
+
+        fd, self.inputs[k] = self.inputs[k], None
+        if fd is None:
+            return
+
+        def write():
+            try:
+                view = memoryview(payload)
+                while view:
+                    view = view[os.write(fd, view):]
+            except OSError:          # the worker is gone, or closed its end
+                pass
+            finally:
+                os.close(fd)
+
+        threading.Thread(target=write, daemon=True, name=f"kinegrade-cases-{k}").start()
 
     def run(self, k: int, skip=(), quiet: bool = False, cpu_left: float | None = None) -> None:
         """Ask the harness to fork the worker of function ``k`` (``cpu_left``: the submission's CPU still unspent)."""
@@ -662,7 +685,7 @@ class Child:
 
     def close(self) -> None:
         self.kill()
-        for fd in (self.control, self.commands, *self.channels):
+        for fd in (self.control, self.commands, *self.channels, *[i for i in self.inputs if i is not None]):
             try:
                 os.close(fd)
             except OSError:
@@ -722,7 +745,8 @@ def start(scratch: str, request: bytes, n_functions: int, limits: Limits, uid: i
     channels = [os.pipe() for _ in range(n_functions)]
     inside_scratch = SANDBOX_DIR if mode_ == "bwrap" else scratch
     boot = _BOOT.format(limits=limits.rlimits(), paths=import_paths(mode_))
-    child_fds = [request_fd, control_w, commands_r, *[w for _, w in channels]]
+    inputs = [os.pipe() for _ in range(n_functions)]    # each function's cases, sent after its cells
+    child_fds = [request_fd, control_w, commands_r, *[w for _, w in channels], *[r for r, _ in inputs]]
     python = [sys.executable, "-I", "-B", "-c", boot, *[str(fd) for fd in child_fds]]
     env = {"PATH": "/usr/bin:/bin", "HOME": inside_scratch, "LANG": "C.UTF-8", "LC_ALL": "C.UTF-8",
            "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
@@ -740,7 +764,8 @@ def start(scratch: str, request: bytes, n_functions: int, limits: Limits, uid: i
     finally:
         for fd in child_fds:
             os.close(fd)
-    return Child(proc, control_r, commands_w, [r for r, _ in channels], output, mode_, uid)
+    return Child(proc, control_r, commands_w, [r for r, _ in channels], output, mode_, uid,
+                 inputs=[w for _, w in inputs])
 
 
 def run_reader(data: bytes, request: dict, limits: Limits, mode_: str | None = None) -> tuple:

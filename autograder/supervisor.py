@@ -148,13 +148,7 @@ def _unit_name(cells, unit: str, line: int | None = None) -> str:
 def _request(spec, sub, functions, cases, scratch_inside, uid, limits, mode="bwrap") -> bytes:
     off = sorted({n for g in spec.functions for n in g.off_limits})
     spied = sorted({n for g in spec.functions for n in g.forbidden_calls})
-    fns = []
-    for name in functions:
-        g = spec.function(name)
-        req = {"name": name, "cases": [wire.encode(list(a)) for a in cases[name]]}
-        if g.points_at is not None:
-            req["points"] = [g.points_at(a) for a in cases[name]]
-        fns.append(req)
+    fns = [{"name": name} for name in functions]      # the cases go later, each down its own pipe
     # imported before the walls go up: sympy for symbolic answers, pyplot for submissions that draw
     source = "\n".join(cell["source"] for cell in sub.cells)
     preload = []
@@ -174,6 +168,18 @@ def _request(spec, sub, functions, cases, scratch_inside, uid, limits, mode="bwr
                "hidden": hidden, "walls": launcher.walls_setting(), "preload_stdlib": uid is not None and not launcher.uid_can_read_python(mode),
                "private_view": launcher.private_view(mode, uid)}
     return json.dumps(request).encode("utf-8", "surrogatepass")
+
+
+def _case_payloads(spec, functions, cases) -> list:
+    """Each function's cases (and symbolic points), as the bytes its worker reads after its cells."""
+    out = []
+    for name in functions:
+        g = spec.function(name)
+        payload = {"cases": [wire.encode(list(a)) for a in cases[name]]}
+        if g.points_at is not None:
+            payload["points"] = [g.points_at(a) for a in cases[name]]
+        out.append(json.dumps(payload).encode("utf-8", "surrogatepass"))
+    return out
 
 
 def fail_missing(case_results, why):
@@ -261,8 +267,9 @@ def _answering(case_results):
 class _Worker:
     """Reading one function's channel: its ``loaded`` line, its cases, ``budget``, ``done``."""
 
-    def __init__(self, child, k, case_results, limits, budget, disk_check=None, watched=None):
+    def __init__(self, child, k, case_results, limits, budget, disk_check=None, watched=None, payload=b""):
         self.reader = LineReader(child.channels[k])
+        self.send_cases = lambda: child.send_cases(k, payload)   # once its cells have run
         self.budget = budget        # the submission's time budget (Budget)
         self.disk_check = disk_check  # () -> why the scratch directory is over its budget, or None
         self.disk = None            # that reason, when the worker was stopped for it
@@ -305,6 +312,7 @@ class _Worker:
                 deadline = self.budget.deadline(time.monotonic() + cell_wall)
             elif kind == "loaded" and self.loaded is None:
                 self.loaded = ev
+                self.send_cases()
                 self.defined = ev.get("defined") is True
                 deadline = self.budget.deadline(time.monotonic() + lim.wall_factor * lim.function_seconds + 5)
             elif kind == "case" and self.loaded is not None and not self.finished:
@@ -406,6 +414,7 @@ def run(spec, sub, cases, limits, mode, results) -> RunInfo:
         child.scratch = scratch        # measured while a worker runs when no sized tmpfs holds it
         control = LineReader(child.control)
         try:
+            child.payloads = _case_payloads(spec, remaining, cases)
             remaining = _drive(child, control, remaining, results, limits, info, skip, printed, budget)
             printed = True
         finally:
@@ -467,7 +476,7 @@ def _drive(child, control, remaining, results, limits, info, skip, printed, budg
             child.kill()
             return _out_of_budget(remaining[k:], results, budget, info)
         child.run(k, skip, quiet=printed or k > 0, cpu_left=budget.cpu_left)
-        worker = _Worker(child, k, results[name], limits, budget, disk_check, info.watched)
+        worker = _Worker(child, k, results[name], limits, budget, disk_check, info.watched, child.payloads[k])
         try:
             how = worker.read()
         finally:

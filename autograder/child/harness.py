@@ -35,6 +35,7 @@ its own channel, so nothing it writes can speak for another function.
 from __future__ import annotations
 
 import builtins
+import fcntl
 import json
 import os
 import signal
@@ -245,10 +246,18 @@ def _private_view(request, scratch: str, read_roots) -> dict:
 
 
 def main(argv=None) -> None:
-    """``python -c '...; main()' REQUEST_FD CONTROL_OUT_FD CONTROL_IN_FD CHANNEL_FD...``."""
+    """``python -c '...; main()' REQUEST_FD CONTROL_OUT_FD CONTROL_IN_FD CHANNEL_FD... CASES_FD...``.
+
+    One result channel and one cases pipe per graded function.  The request
+    holds no case: the grader sends each function's cases down its own pipe
+    once that worker's cells have run, so no cell (and no worker of another
+    function) ever has them in its memory.
+    """
     argv = sys.argv[1:] if argv is None else argv
     request_fd, out_fd, in_fd = int(argv[0]), int(argv[1]), int(argv[2])
-    channels = [int(a) for a in argv[3:]]
+    n = (len(argv) - 3) // 2
+    channels = [int(a) for a in argv[3:3 + n]]
+    case_pipes = [int(a) for a in argv[3 + n:3 + 2 * n]]
     request = json.loads(_read_all(request_fd).decode("utf-8"))
     os.close(request_fd)
     signal.signal(signal.SIGXFSZ, signal.SIG_IGN)   # a full file-size quota raises an error, not a kill
@@ -275,7 +284,7 @@ def main(argv=None) -> None:
             continue
         if pid == 0:
             try:
-                worker(request, k, channels[k], walls, read_roots, protected, command)
+                worker(request, k, channels[k], case_pipes[k], walls, read_roots, protected, command)
             except BaseException:  # noqa: BLE001 - the harness's own failure: say it on stderr, then stop
                 import traceback
                 traceback.print_exc()
@@ -283,6 +292,7 @@ def main(argv=None) -> None:
             finally:
                 os._exit(WALLS_FAILED)
         os.close(channels[k])     # the worker holds it now; its end is the grader's end of file
+        os.close(case_pipes[k])
         _, status, usage = os.wait4(pid, 0)
         _send(out_fd, {"event": "exited", "run": k, "status": status,
                        "cpu": round(usage.ru_utime + usage.ru_stime, 3)})
@@ -292,12 +302,41 @@ def main(argv=None) -> None:
 # ----------------------------------------------------------------------------- a worker
 
 
-def _close_all_but(keep: int) -> int:
-    """Close every descriptor but 0, 1, 2 and ``keep``; returns ``keep``'s new number (3)."""
-    if keep != 3:
-        os.dup2(keep, 3)
-    os.closerange(4, 1 << 16)
-    return 3
+def _close_all_but(channel: int, cases: int) -> tuple:
+    """Close every descriptor but 0, 1, 2, the channel (now 3) and the cases pipe (now 4): ``(3, 4)``."""
+    high = [fcntl.fcntl(fd, fcntl.F_DUPFD_CLOEXEC, 5) for fd in (channel, cases)]   # out of 3 and 4's way
+    for target, fd in zip((3, 4), high):
+        os.dup2(fd, target)           # dup2 clears close-on-exec on the copy
+    os.closerange(5, 1 << 16)
+    return 3, 4
+
+
+def _read_cases(fd: int, seconds: float) -> dict:
+    """The function's cases from the grader (``{"cases": [...], "points": [...]}``), read after the cells.
+
+    Within ``seconds`` of wall time (the grader writes them as soon as it sees
+    ``loaded``); anything else (nothing, junk, a cell that read the pipe
+    first) gives no case, so the function is simply not answered.
+    """
+    signal.setitimer(signal.ITIMER_REAL, max(seconds, 1.0))
+    chunks, size = [], 0
+    try:
+        while size <= 64 * 2**20:
+            chunk = os.read(fd, 1 << 16)
+            if not chunk:
+                break
+            chunks.append(chunk)
+            size += len(chunk)
+        payload = json.loads(b"".join(chunks).decode("utf-8", "surrogatepass"))
+    except (CellBudget, OSError, ValueError):
+        payload = {}
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+    cases = payload.get("cases") if isinstance(payload, dict) else None
+    out = {"cases": cases if isinstance(cases, list) else []}
+    if isinstance(payload, dict) and isinstance(payload.get("points"), list):
+        out["points"] = payload["points"]
+    return out
 
 
 def _budget(signum, frame):
@@ -333,7 +372,7 @@ def _arm(seconds: float) -> None:
     signal.setitimer(signal.ITIMER_REAL, seconds * _WALL_FACTOR[0])
 
 
-def worker(request, k, channel, walls, read_roots, protected, command) -> None:
+def worker(request, k, channel, cases_fd, walls, read_roots, protected, command) -> None:
     """Put up the walls, run the cells, call the one function; ends the process."""
     limits = request["limits"]
     devnull = os.open("/dev/null", os.O_RDWR)
@@ -359,7 +398,7 @@ def worker(request, k, channel, walls, read_roots, protected, command) -> None:
         resource.setrlimit(resource.RLIMIT_NPROC, (limits["processes"], limits["processes"]))
     if walls.ruleset is not None:
         walls.ruleset.restrict_self()
-    channel = _close_all_but(channel)
+    channel, cases_fd = _close_all_but(channel, cases_fd)
     codeswap.open_record(channel)    # from here every spy and tripwire also writes to the channel
     if walls.seccomp:
         install_seccomp()
@@ -383,10 +422,11 @@ def worker(request, k, channel, walls, read_roots, protected, command) -> None:
     _send(channel, {"event": "walled"})      # from here on, whatever goes wrong is the student code's
     skip = {s for s in command.get("skip", []) if isinstance(s, str)}
     errors, stopped = run_cells(request["cells"], module.__dict__, float(limits["cell_seconds"]), skip, channel)
-    fn_request = request["functions"][k]
+    fn_request = dict(request["functions"][k])
     defined = callable(module.__dict__.get(fn_request["name"]))
     _flush_output()
     _send(channel, {"event": "loaded", "cell_errors": errors[:50], "stopped": stopped[:50], "defined": defined})
+    fn_request.update(_read_cases(cases_fd, float(limits["function_seconds"]) * _WALL_FACTOR[0]))
     run_function(channel, fn_request, module.__dict__, float(limits["function_seconds"]))
     _flush_output()
     os._exit(0)
