@@ -158,13 +158,18 @@ class _Lines:
         os.write(w, data)
         os.close(w)
         self.channels = [r]
+        self.cases_sent = []
+
+    def send_cases(self, k, payload):
+        self.cases_sent.append(k)
 
 
 def _read(lines, n_cases=3, watched=frozenset({"numpy.linalg.inv", "kinelib.rot_z"})):
     cases = [CaseResult(args=(k,), expected=None) for k in range(n_cases)]
     data = b"".join(wire.to_line(x) if isinstance(x, dict) else x for x in lines)
     child = _Lines(data)
-    worker = supervisor._Worker(child, 0, cases, launcher.Limits(), watched)
+    limits = launcher.Limits()
+    worker = supervisor._Worker(child, 0, cases, limits, supervisor.Budget(limits), watched=watched)
     try:
         assert worker.read() == "closed"
     finally:
