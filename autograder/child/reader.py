@@ -118,6 +118,9 @@ def statement_starts(lines) -> list:
 
 
 _IPYTHON = []
+#: Load the transformer without IPython's package (only in the reader's own short-lived process:
+#: elsewhere a package without ``get_ipython`` in ``sys.modules`` would break matplotlib and others).
+_LIGHT = [False]
 
 
 def _ipython():
@@ -127,6 +130,8 @@ def _ipython():
     the whole shell machinery: a tenth of a second per submission): the
     transformer needs only ``IPython.utils.tokenutil`` and the standard
     library.  Should a later IPython need more, the package is imported whole.
+    Only in the reader's own process (``main`` sets ``_LIGHT``); anywhere else
+    IPython is imported as it is.
     """
     if _IPYTHON:
         return _IPYTHON[0]
@@ -138,7 +143,7 @@ def _ipython():
     spec = importlib.util.find_spec("IPython")
     if spec is None:
         raise ImportError("IPython is not installed")
-    if "IPython" not in sys.modules and spec.submodule_search_locations:
+    if _LIGHT[0] and "IPython" not in sys.modules and spec.submodule_search_locations:
         package = types.ModuleType("IPython")
         package.__path__ = list(spec.submodule_search_locations)
         sys.modules["IPython"] = package
@@ -438,6 +443,7 @@ def main(argv=None) -> None:
     request = json.loads(_read_fd(request_fd).decode("utf-8"))
     data = _read_fd(data_fd)
     signal.signal(signal.SIGXCPU, lambda *_: os._exit(EXIT_BUDGET))
+    _LIGHT[0] = True
     notebook = bool(request.get("notebook"))
     if notebook and request.get("preimport"):
         try:

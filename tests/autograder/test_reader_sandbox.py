@@ -18,6 +18,8 @@ import os
 import re
 import resource
 import shutil
+import subprocess
+import sys
 import time
 
 import pytest
@@ -331,3 +333,17 @@ def test_issue_21_s_notebooks_get_full_marks_and_their_neighbour_too(mode, tmp_p
         results = json.load(f)
     assert [r["score"] for r in results] == [10.0, 10.0, 10.0], [r.get("error") or r["notes"] for r in results]
     assert not any(r["error"] for r in results)
+
+
+def test_reading_in_process_leaves_ipython_whole():
+    """The light load of the transformer (no IPython package) is for the reader's own process only.
+
+    Elsewhere (a test, a kernel) a package without ``get_ipython`` in ``sys.modules``
+    breaks matplotlib's backend switch, which asks it for the shell.
+    """
+    code = ("import sys; sys.path.insert(0, sys.argv[1])\n"
+            "from autograder.child import reader\n"
+            "assert reader.to_python('%time x = 1\\n').startswith('get_ipython()')\n"
+            "import IPython; print(callable(getattr(IPython, 'get_ipython', None)))\n")
+    out = subprocess.run([sys.executable, "-c", code, REPO], capture_output=True, text=True, timeout=120)
+    assert out.stdout.strip() == "True", out.stderr[-2000:]
