@@ -334,12 +334,30 @@ def install_spies(dotted_names) -> list:
 
     For the calls a task rules out (``Graded.forbidden_calls``): judged by what
     runs while the graded function runs, never by a name in the source.  A
-    module not yet imported is imported when it is installed (so that sympy
-    imported later by the student, under a name built at run time, is spied
-    on too); scipy, say, when it is not installed, is skipped.  In the
-    harness, for good.
+    library the harness did not import (sympy, when the submission never names
+    it; scipy, when it is not installed) is not imported for this: its folder
+    is hidden from the workers instead (:func:`unloaded_package_dirs`), so a
+    name built at run time cannot import it unspied, and a submission that
+    does not use sympy does not pay for importing it.  In the harness, for good.
     """
-    return [dotted for dotted in dotted_names if _spy_everything(dotted, import_missing=True)]
+    return [dotted for dotted in dotted_names if _spy_everything(dotted, import_missing=False)]
+
+
+def unloaded_package_dirs(dotted_names) -> list:
+    """The folders of the installed libraries of ``dotted_names`` that are not imported (hidden from workers)."""
+    import importlib.util
+
+    out = []
+    for top in dict.fromkeys(d.partition(".")[0] for d in dotted_names):
+        if top in sys.modules:
+            continue
+        try:
+            spec = importlib.util.find_spec(top)
+        except (ImportError, ValueError):
+            continue
+        if spec is not None:
+            out += list(spec.submodule_search_locations or []) or ([spec.origin] if spec.origin else [])
+    return out
 
 
 class Spies:

@@ -266,3 +266,21 @@ def test_rotations_and_translations_from_kinelibs_equivalents_earn_nothing(tmp_p
     assert "kinelib.general_xy" in tests["rot_z"].output and "off limits" in tests["rot_z"].output
     assert "kinelib.dh_matrix" in tests["rot_x"].output
     assert tests["rot_y"].score == 1 and tests["invert_transform"].score == 2
+
+
+@pytest.mark.parametrize("mode", ["fallback", "bwrap"])
+def test_a_library_imported_under_a_built_name_is_not_there_to_dodge_its_spies(tmp_path, mode):
+    """sympy is spied on only when the harness imported it (the source names it); otherwise it is hidden.
+
+    A name built at run time dodges the source check that preloads sympy, so
+    the workers cannot read sympy's folder at all (Landlock; in the root
+    fallback an empty mount over it): the inverse raises or is empty, never
+    an unspied answer.  The honest functions keep their points.
+    """
+    _needs(mode)
+    source = ('import importlib\n\n\ndef invert_transform(T):\n'
+              '    lib = importlib.import_module("sym" + "py")\n'
+              '    return np.array(getattr(lib, "Mat" + "rix")(T).inv(), dtype=float)\n')
+    tests = _tests(_grade(tmp_path, "built_name", source, mode))
+    assert tests["invert_transform"].score == 0 and tests["invert_transform"].passed == 0
+    assert all(t.score == t.max_score for name, t in tests.items() if name != "invert_transform")
