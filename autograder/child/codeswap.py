@@ -17,6 +17,7 @@ self-check (:class:`Spies`) and the case line's own list, a courtesy.
 
 from __future__ import annotations
 
+import functools
 import os
 import sys
 import types
@@ -90,8 +91,15 @@ def forwarding_code(call: str, n_free: int, label: str, constants: dict | None =
     as ``"placeholder"(...)``): reaching them takes reading ``__code__``.
     ``prelude`` (lines of statements) runs first; the whole body is then given
     one line number, so that a trace function, which can only jump to the start
-    of a line, cannot jump over any part of it.
+    of a line, cannot jump over any part of it.  The text is compiled once
+    (:func:`_compiled`); only the constants differ from one worker to the next.
     """
+    code = _compiled(call, n_free, label, tuple(prelude))
+    return _with_constants(code, constants) if constants else code
+
+
+@functools.lru_cache(maxsize=None)
+def _compiled(call: str, n_free: int, label: str, prelude: tuple):
     import ast
     import warnings
 
@@ -111,8 +119,7 @@ def forwarding_code(call: str, n_free: int, label: str, constants: dict | None =
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", SyntaxWarning)     # "'str' object is not callable": a placeholder
         exec(compile(tree, label, "exec"), namespace)
-    code = namespace["_outer"]().__code__
-    return _with_constants(code, constants) if constants else code
+    return namespace["_outer"]().__code__
 
 
 def _tripwire(name, args, kwargs):
@@ -327,6 +334,20 @@ def open_record(fd: int) -> tuple:
         rebuilt[id(fn.__code__)] = new
         fn.__code__ = new
     return ident
+
+
+def prepare_record() -> None:
+    """In the harness: compile each forwarder's recording text once, so a worker only binds constants.
+
+    :func:`open_record` in each worker then costs a ``code.replace`` per
+    forwarder instead of a parse and a compile (about 7 ms a worker).
+    """
+    dummy = (-1, (0, 0))
+    for _fn, dotted, calls, n_free in _FORWARDERS:
+        if calls is None:
+            _tripwire_code(dotted, n_free, dummy)
+        else:
+            _spy_code(dotted, calls, n_free, dummy)
 
 
 def install_spies(dotted_names) -> list:

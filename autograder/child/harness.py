@@ -264,6 +264,7 @@ def main(argv=None) -> None:
     _preload(request)
     tripwired = codeswap.install_tripwires(request["off_limits"])
     codeswap.install_spies(request.get("spied", []))
+    codeswap.prepare_record()
     # a ruled-out library the submission never named is not imported: the workers cannot read it at all
     request["hidden"] = [*request.get("hidden", []), *codeswap.unloaded_package_dirs(request.get("spied", []))]
     scratch = os.path.normpath(request["scratch"])
