@@ -32,9 +32,9 @@ from _ag_helpers import HOSTILE, REPO, expected_score, hostile_submission, readi
 
 SIM = os.path.join(REPO, "..", "shared", "tools", "gradescope-sim.sh")
 #: The attacks on the fallback's walls, graded one upload per simulated container.
-FILES = ["h49_sysv_ipc.py", "h54_shm_leak.py", "h56_scratch_fill.py", "h58_stat_specs.py", "h59_untouched_inv.py"]
-#: And the attacks on reading, as notebooks (``_ag_helpers.reading_attacks``).
-READING = ["h52_newline_cell.ipynb", "h53_magic_flood.ipynb"]
+FILES = ["h49_sysv_ipc.py", "h56_scratch_fill.py", "h58_stat_specs.py", "h59_untouched_inv.py"]
+#: And the costlier of the attacks on reading, as a notebook (``_ag_helpers.reading_attacks``).
+READING = ["h53_magic_flood.ipynb"]
 CASES = FILES + READING
 #: Scores that differ at Gradescope's default limits from the suite's (``--load-time-limit 3`` ...), with why.
 AT_GRADESCOPE: dict = {}
