@@ -4,7 +4,7 @@ This module is trusted: it runs in the grader, never in the sandbox.  The
 child is the harness of ``child/harness.py`` (a fork server that runs no student
 code) and its workers (one per graded function, each walled in before any
 student code runs).  Whatever the mode, the security rests on the operating
-system; the audit hook inside is a tripwire and a second wall only.
+system; the audit hook inside is a tripwire only.
 
 ``bwrap``
     Linux with bubblewrap: a new mount namespace whose root holds only

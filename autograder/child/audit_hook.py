@@ -1,11 +1,13 @@
-"""The audit hook of a sandboxed worker: a tripwire that explains itself, and a second wall.
+"""The audit hook of a sandboxed worker: a tripwire that explains itself, never a wall.
 
 Runs in the sandbox (``autograder/child/``: the standard library only).  PEP 578 audit hooks are not a
 sandbox (Python's documentation says so, and ``ctypes`` can reach past any of
 them): the walls are the operating system's (``walls.py``, bubblewrap).
 The hook is there so that an honest student who tries something off limits
-gets a sentence saying why, and so that a plain-Python attempt meets two
-walls instead of one.  Once installed it cannot be removed.
+gets a sentence saying why, and so that a plain-Python attempt meets a
+tripwire before the walls.  Python offers no way to remove a hook, but code
+in the same process can reach its data (a numpy strided write through a
+traceback frame has switched it off), so nothing rests on it alone.
 
 What it refuses: new processes of any kind (the worker was forked before any
 student code ran, so no fork is ever the harness's own), signals to other
