@@ -1,52 +1,29 @@
-"""Reading a submission: a notebook or a ``.py`` file becomes a list of cells.
+"""The grader's own reading of a submission as it was before the reader moved into the sandbox.
 
-This runs in the grader and only *reads* the student's file (as bytes, as
-JSON for a notebook); it never executes or compiles it.  The file is opened
-without following a symbolic link and without blocking, and only a regular
-file is read, at most a capped number of bytes.  Cells are plain source
-strings; a notebook's cells are turned into Python here by IPython's own input
-transformer (:func:`to_python`), so the sandbox runs them with plain ``exec``
-as a kernel would.  A ``.py`` file is run as Python runs it: nothing is
-changed.
-
-Which exercise a file is, is the caller's to say (:func:`choose_exercise`):
-``--exercise``, else the file name, else a notebook's metadata.  What the
-content claims (the metadata, a ``# exercise: exNN`` line) is never obeyed; a
-claim that differs is reported as a note.
+The parsing of ``autograder/submission.py`` at 40e4d43 (the notebook's JSON,
+IPython's transformer, a ``.py`` file's blocks, the exercise claims), kept as
+the reference ``test_reader_sandbox.py`` compares ``child/reader.py`` with.
+What the move left as it was (reading the file's bytes, choosing the
+exercise) is the live code, imported from ``autograder.submission``.
 """
 
 from __future__ import annotations
 
 import codecs
-import errno
 import functools
 import json
 import os
 import re
-import stat
 from dataclasses import dataclass, field
 
 from autograder.child.wire import clean_text
+# what the move left as it was (reading the bytes, choosing the exercise): the live code
+from autograder.submission import (MAX_BYTES, MAX_NOTEBOOK_BYTES, _UPLOAD, SubmissionError, _read_bytes,
+                                   choose_exercise)
 
-__all__ = ["Submission", "SubmissionError", "read", "choose_exercise", "exercise_from_name", "to_python",
-           "statement_starts", "MAX_BYTES", "MAX_NOTEBOOK_BYTES"]
-
-#: The most code graded (bytes): a ``.py`` file, or the source of a notebook's code cells.
-MAX_BYTES = 5_000_000
-#: The largest notebook file read (bytes), outputs and attachments included.
-MAX_NOTEBOOK_BYTES = 50_000_000
-
-_OPEN_FLAGS = os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK | os.O_CLOEXEC
-_CHUNK = 1 << 20
 _EXERCISE_ID = re.compile(r"^ex\d\d$", re.IGNORECASE)
 _EXERCISE_COMMENT = re.compile(r"^#\s*exercise\s*[:=]\s*(ex\d\d)\b", re.MULTILINE | re.IGNORECASE)
-_EXERCISE_NAME = re.compile(r"^(ex\d\d)(?:[_\-.]|$)", re.IGNORECASE)
 _SURROGATE = re.compile("[\ud800-\udfff]")
-_UPLOAD = "submit the notebook (.ipynb) or the .py file itself"
-
-
-class SubmissionError(Exception):
-    """The file cannot be read as a submission (reported, not raised to the user)."""
 
 
 @dataclass
@@ -83,58 +60,6 @@ class Submission:
     notes: list = field(default_factory=list)
     error: str | None = None
     data: bytes = b""
-
-
-# ----------------------------------------------------------------------------- the exercise
-
-
-def exercise_from_name(path: str) -> str | None:
-    """``"ex05"`` for ``ex05_alice.ipynb``, ``EX05.py``, ``ex05-bob.py``; None otherwise."""
-    m = _EXERCISE_NAME.match(os.path.basename(path))
-    return m.group(1).lower() if m else None
-
-
-def choose_exercise(sub: Submission, caller: str | None = None) -> tuple:
-    """The exercise to grade ``sub`` as, and notes on what its content claims.
-
-    The caller's choice (``--exercise``) comes first, then the file name, and
-    only when neither says anything the notebook's metadata.  A ``# exercise:``
-    line is never a source.  A claim of the content that differs from the
-    choice is never obeyed; it becomes a note.
-
-    Parameters
-    ----------
-    sub : Submission
-    caller : str, optional
-        The exercise the caller asked for.
-
-    Returns
-    -------
-    (str or None, list of str)
-        The exercise (None when nothing says it) and the notes.
-    """
-    name = exercise_from_name(sub.path)
-    if caller:
-        chosen, why = caller, "as --exercise says"
-    elif name:
-        chosen, why = name, "as the file name says"
-    elif sub.meta_exercise:
-        chosen, why = sub.meta_exercise, "as the notebook's metadata says"
-    else:
-        chosen, why = None, ""
-    notes = []
-    claims = [("the notebook says it is {} (metadata.kinelib.exercise)", sub.meta_exercise),
-              ("the file says it is {} (a '# exercise:' line)", sub.comment_exercise)]
-    for text, claim in claims:
-        if not claim or claim == chosen:
-            continue
-        said = text.format(claim)
-        if chosen:
-            notes.append(f"{said}; graded as {chosen}, {why}")
-        else:
-            notes.append(f"{said}, which the grader does not go by: pass --exercise {claim} "
-                         f"or name the file {claim}_....py / .ipynb")
-    return chosen, notes
 
 
 def _meta_exercise(nb: dict, notes: list) -> str | None:
@@ -326,62 +251,6 @@ def _python_cells(text: str, name: str) -> list:
         cells.append({"name": label, "source": "\n" * offset + block, "split": True})
         offset += block.count("\n")
     return cells
-
-
-# ----------------------------------------------------------------------------- the file
-
-
-def _kind(mode: int) -> str:
-    if stat.S_ISDIR(mode):
-        return "a directory"
-    if stat.S_ISFIFO(mode):
-        return "a FIFO (named pipe)"
-    if stat.S_ISSOCK(mode):
-        return "a socket"
-    if stat.S_ISCHR(mode) or stat.S_ISBLK(mode):
-        return "a device"
-    return "a special file"
-
-
-def _too_large(size: int, notebook: bool) -> SubmissionError:
-    if notebook:
-        return SubmissionError(f"the notebook is too large to read ({size} bytes; the limit is "
-                               f"{MAX_NOTEBOOK_BYTES}, outputs included): clear its outputs and upload it again")
-    return SubmissionError(f"the file is too large to grade ({size} bytes; the limit is {MAX_BYTES}): "
-                           "submit only the code of the exercise")
-
-
-def _read_bytes(path: str, cap: int, notebook: bool) -> bytes:
-    """At most ``cap`` bytes of the regular file ``path``; SubmissionError says why not."""
-    symlink = SubmissionError("a symbolic link; submit the file itself")
-    try:
-        if stat.S_ISLNK(os.lstat(path).st_mode):
-            raise symlink
-        fd = os.open(path, _OPEN_FLAGS)
-    except OSError as exc:
-        if exc.errno == errno.ELOOP:
-            raise symlink from None
-        raise SubmissionError(f"cannot read the file ({exc.strerror})") from None
-    try:
-        st = os.fstat(fd)
-        if not stat.S_ISREG(st.st_mode):
-            raise SubmissionError(f"{_kind(st.st_mode)}, not a regular file; {_UPLOAD}")
-        if st.st_size > cap:
-            raise _too_large(st.st_size, notebook)
-        chunks, total = [], 0
-        while total <= cap:     # the file may grow after fstat: read at most cap + 1 bytes
-            chunk = os.read(fd, min(_CHUNK, cap + 1 - total))
-            if not chunk:
-                break
-            chunks.append(chunk)
-            total += len(chunk)
-        if total > cap:
-            raise _too_large(total, notebook)
-        return b"".join(chunks)
-    except OSError as exc:
-        raise SubmissionError(f"cannot read the file ({exc.strerror})") from None
-    finally:
-        os.close(fd)
 
 
 def read(path: str) -> Submission:
