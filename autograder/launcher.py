@@ -425,15 +425,9 @@ def _others_can_read(path: str) -> bool:
     try:
         if not os.stat(path).st_mode & stat.S_IROTH:
             return False
-        parent = os.path.dirname(path)
-        while True:
-            if not os.stat(parent).st_mode & stat.S_IXOTH:
-                return False
-            if parent == "/":
-                return True
-            parent = os.path.dirname(parent)
     except OSError:
         return False
+    return _others_can_search(os.path.dirname(path))
 
 
 @functools.lru_cache(maxsize=None)

@@ -110,3 +110,45 @@ def reading_attacks(directory) -> dict:
             f.write(notebook_text(*sources, exercise="ex01"))
         out[path] = 10.0
     return out
+
+
+def in_fork(walls_up, checks):
+    """Fork; in the child run ``walls_up()`` then ``checks() -> dict``; return that dict (JSON through a pipe).
+
+    The child leaves with ``os._exit`` (no pytest teardown in it).  A check
+    that raises fails the test with the child's traceback; a child that dies
+    before it reports fails it too.
+    """
+    r, w = os.pipe()
+    pid = os.fork()
+    if pid == 0:
+        try:
+            os.close(r)
+            walls_up()
+            try:
+                answer = checks()
+            except BaseException:  # noqa: BLE001 - said to the parent, which fails with it
+                import traceback
+                answer = {"error": traceback.format_exc()[-3000:]}
+            os.write(w, json.dumps(answer).encode())
+        finally:
+            os._exit(0)
+    os.close(w)
+    data = b""
+    while chunk := os.read(r, 65536):
+        data += chunk
+    os.close(r)
+    os.waitpid(pid, 0)
+    assert data, "the walled child died before it reported"
+    answer = json.loads(data)
+    assert "error" not in answer, answer["error"]
+    return answer
+
+
+def refused(f) -> bool:
+    """Does calling ``f()`` fail with an OSError (a wall's refusal)?"""
+    try:
+        f()
+    except OSError:
+        return True
+    return False

@@ -18,7 +18,8 @@ import threading
 
 import pytest
 
-from _ag_helpers import REPO, solution_path
+from _ag_helpers import REPO, in_fork, solution_path
+from _ag_helpers import refused as _refused
 from _modes import mode_folder, run_grader, skip_reason
 
 from autograder import launcher
@@ -33,33 +34,16 @@ def _in_walled_fork(tmp_path, checks) -> dict:
     os.makedirs(scratch)
     ruleset = walls.Ruleset(read=["/usr", sys.base_prefix, sys.prefix], write=[scratch],
                                files={"/dev/null": "rw"})
-    r, w = os.pipe()
-    pid = os.fork()
-    if pid == 0:     # the walled worker: report, then leave without running pytest's teardown
-        try:
-            os.close(r)
-            os.chdir(scratch)
-            ruleset.restrict_self()
-            walls.install_seccomp()
-            os.write(w, json.dumps(checks(scratch)).encode())
-        finally:
-            os._exit(0)
-    os.close(w)
-    ruleset.close()
-    data = b""
-    while chunk := os.read(r, 65536):
-        data += chunk
-    os.close(r)
-    os.waitpid(pid, 0)
-    return json.loads(data)
 
+    def walls_up():
+        os.chdir(scratch)
+        ruleset.restrict_self()
+        walls.install_seccomp()
 
-def _refused(f) -> bool:
     try:
-        f()
-    except OSError:
-        return True
-    return False
+        return in_fork(walls_up, lambda: checks(scratch))
+    finally:
+        ruleset.close()
 
 
 def test_landlock_confines_files_to_scratch_and_the_installation(tmp_path):

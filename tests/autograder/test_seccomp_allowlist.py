@@ -29,7 +29,8 @@ import threading
 import numpy as np
 import pytest
 
-from _ag_helpers import REPO, hostile_submission, short_name
+from _ag_helpers import REPO, hostile_submission, in_fork, short_name
+from _ag_helpers import refused as _refused
 from _modes import skip_reason
 from test_autograder_hostile import _run_batch, expected_score
 
@@ -240,33 +241,10 @@ def test_ipc_objects_sees_a_queue_made_without_the_filter():
 
 
 def _in_filtered_fork(checks) -> dict:
-    """Fork, install the filter (seccomp only), run ``checks() -> dict``, return it (JSON through a pipe)."""
+    """Fork, install the filter (seccomp only), run ``checks() -> dict``, return it."""
     if not walls.seccomp_supported():
         pytest.skip("no seccomp filter for this architecture")
-    r, w = os.pipe()
-    pid = os.fork()
-    if pid == 0:
-        try:
-            os.close(r)
-            walls.install_seccomp()
-            try:
-                answer = checks()
-            except BaseException:  # noqa: BLE001 - said to the parent, which fails with it
-                import traceback
-                answer = {"error": traceback.format_exc()[-3000:]}
-            os.write(w, json.dumps(answer).encode())
-        finally:
-            os._exit(0)
-    os.close(w)
-    data = b""
-    while chunk := os.read(r, 65536):
-        data += chunk
-    os.close(r)
-    os.waitpid(pid, 0)
-    assert data, "the filtered child died before it reported"
-    answer = json.loads(data)
-    assert "error" not in answer, answer["error"]
-    return answer
+    return in_fork(walls.install_seccomp, checks)
 
 
 def libc_syscall(nr: int, *args) -> int:
@@ -353,14 +331,6 @@ def test_live_the_filter_keeps_what_python_needs(tmp_path):
 
     answers = _in_filtered_fork(checks)
     assert answers == {"png": True, "sympy": "1", "signal": [1], "nofile": True, "parent": True}
-
-
-def _refused(f) -> bool:
-    try:
-        f()
-    except OSError:
-        return True
-    return False
 
 
 # ----------------------------------------------------------------------------- the trace
