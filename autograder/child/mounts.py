@@ -107,18 +107,19 @@ def _make_point(path: str, is_dir: bool) -> None:
 def _empty_shared(top: str, keep, scratch: str) -> None:
     """Cover ``top`` with an empty tmpfs, then bind the ``keep`` paths beneath it back in, read-only.
 
-    The kept paths are opened (``O_PATH``) before the tmpfs hides them and bound
-    from ``/proc/self/fd``; the scratch directory's mount point is made too.
+    ``top`` is opened (``O_PATH``) before the tmpfs hides it, and each kept path
+    is bound from beneath that one descriptor (``/proc/self/fd/N/relative``):
+    one descriptor whatever the number of kept paths (the harness has 64), and
+    the scratch directory's mount point is made too.
     """
-    fds = []
+    kept = [(path, os.path.isdir(path)) for path in keep]
+    fd = os.open(top, os.O_PATH | os.O_DIRECTORY | os.O_CLOEXEC)
     try:
-        for path in keep:
-            fds.append((path, os.open(path, os.O_PATH | os.O_CLOEXEC), os.path.isdir(path)))
         _tmpfs(top, 1 << 20, 0o755)
         try:
-            for path, fd, is_dir in fds:
+            for path, is_dir in kept:
                 _make_point(path, is_dir)
-                mount(f"/proc/self/fd/{fd}", path, None, MS_BIND | MS_REC)
+                mount(f"/proc/self/fd/{fd}/{os.path.relpath(path, top)}", path, None, MS_BIND | MS_REC)
                 mount(None, path, None, MS_REMOUNT | MS_BIND | MS_RDONLY | MS_NOSUID | MS_NODEV)
             if _below(scratch, top):
                 _make_point(scratch, True)
@@ -127,8 +128,7 @@ def _empty_shared(top: str, keep, scratch: str) -> None:
             _umount(top)    # leave the folder as it was rather than half made
             raise
     finally:
-        for _, fd, _ in fds:
-            os.close(fd)
+        os.close(fd)
 
 
 def cap_ipc(total_bytes: int) -> bool:

@@ -109,6 +109,28 @@ def _segments_of_children() -> set:
     return out
 
 
+def _without_python_points(seen: dict) -> dict:
+    """``seen`` without the one entry of /tmp or /var/tmp a checkout there needs (its venv, bound back).
+
+    A CI clone under /tmp keeps its Python there: the private view binds that
+    folder back in, read-only, so its first name shows in a listing; nothing
+    else may.
+    """
+    points = {}
+    for path in {os.path.realpath(p) for p in (sys.prefix, sys.base_prefix)}:
+        for top in ("/tmp", "/var/tmp"):
+            if path.startswith(top + "/"):
+                points.setdefault(f"listdir {top}", set()).add(path[len(top) + 1:].split("/")[0])
+    out = {}
+    for key, value in seen.items():
+        if key in points and isinstance(value, list):
+            value = [name for name in value if name not in points[key]]
+            if not value:
+                continue
+        out[key] = value
+    return out
+
+
 # ----------------------------------------------------------------------------- the private view (root)
 
 
@@ -117,7 +139,7 @@ def test_a_worker_sees_nothing_of_the_grader_or_of_tmp(tmp_path):
     _need("fallback-root")
     [r] = _grade("fallback-root", str(tmp_path), ["h58_stat_specs.py"])
     assert r["score"] == 10.0, r
-    assert json.loads(_printed(r, "stat-specs")) == {}
+    assert _without_python_points(json.loads(_printed(r, "stat-specs"))) == {}
     assert "own mount and IPC namespaces" in r["isolation"] and "the grader hidden" in r["isolation"]
     assert r["weak_isolation"] is True          # walls off: said so, whatever the namespaces hold
 
