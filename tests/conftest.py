@@ -14,3 +14,20 @@ def _private_grader_cache(tmp_path_factory):
         os.environ.pop("XDG_CACHE_HOME", None)
     else:
         os.environ["XDG_CACHE_HOME"] = old
+
+
+def pytest_terminal_summary(terminalreporter):
+    """The wrong-version corpus's named share (tests/corpus), when it ran."""
+    module = next((m for name, m in list(__import__("sys").modules.items())
+                   if name.endswith("test_wrong_corpus") and hasattr(m, "TALLY")), None)
+    if module is None or not module.TALLY:
+        return
+    tally = module.TALLY
+    named = sum(tally.values())
+    terminalreporter.write_sep("-", "wrong-version corpus")
+    terminalreporter.write_line(f"named {named} of {len(tally)} slips ({100 * named / len(tally):.0f}%)")
+    per = {}
+    for (exercise, _, _), ok in tally.items():
+        n, k = per.get(exercise, (0, 0))
+        per[exercise] = (n + ok, k + 1)
+    terminalreporter.write_line("  " + ", ".join(f"{e} {n}/{k}" for e, (n, k) in sorted(per.items())))
