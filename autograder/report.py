@@ -19,7 +19,7 @@ import tempfile
 from .child.wire import clean_text
 
 __all__ = ["text", "summary", "as_json", "gradescope", "gradescope_split", "split_scores", "as_gradescope",
-           "as_csv", "csv_cell", "write_report", "WEAK_ISOLATION", "VISIBILITIES"]
+           "as_csv", "csv_cell", "named_mistakes", "write_report", "WEAK_ISOLATION", "VISIBILITIES"]
 
 #: What every format says of a report whose child ran with weak isolation.
 WEAK_ISOLATION = ("weak isolation: the submission ran without a real confinement of its files "
@@ -230,6 +230,11 @@ def as_gradescope(reports, hidden_visibility: str | None = None) -> str:
     return _dump([gradescope(r, hidden_visibility=hidden_visibility) for r in reports])
 
 
+def named_mistakes(t) -> list:
+    """Every mistake named for test ``t`` (``mistakes``; a test built with ``mistake`` alone, that one)."""
+    return list(t.mistakes) or ([t.mistake] if t.mistake else [])
+
+
 def csv_cell(x):
     """A gradebook cell: numbers stay numbers; text is one clean line that no spreadsheet runs as a formula."""
     if isinstance(x, bool) or x is None:
@@ -252,7 +257,7 @@ def as_csv(reports) -> str:
     w.writerow([csv_cell(x) for x in ["submission", "exercise", "score", "max_score", *names, "mistakes", "notes"]])
     for r in reports:
         by_name = {t.name: t.score for t in r.tests}
-        mistakes = "; ".join(f"{t.name}: {t.mistake}" for t in r.tests if t.mistake)
+        mistakes = "; ".join(f"{t.name}: {m}" for t in r.tests for m in named_mistakes(t))
         notes = ([f"error: {r.error}"] if r.error else []) + [n for n in _notes(r) if n != _one_line(r.error)]
         row = [r.path, r.exercise, r.score, r.max_score, *[by_name.get(n, "") for n in names],
                mistakes, " | ".join(notes)[:500]]

@@ -34,7 +34,9 @@ class CaseResult:
     value: Value | None = None
     reason: str | None = None           # why there is no value (timeout, crash, ...)
     used: list = field(default_factory=list)
+    changed: list = field(default_factory=list)   # the positions of the arguments it changed in place
     outcome: object = None              # a specs.base.Outcome once judged
+    value_ok: bool = False              # the value alone passed the comparison (changed arguments aside)
 
 
 def _numbers(x):
@@ -108,6 +110,8 @@ class TestResult:
     total: int
     output: str
     mistake: str | None = None
+    #: Every known mistake named (the main one first, which is ``mistake``).
+    mistakes: list = field(default_factory=list)
     off_limits: list = field(default_factory=list)
     public: int = 0
     #: Up to 3 failing cases (:class:`FailingCase`) for ``--html``'s pictures; not in --json/--gradescope.
@@ -154,6 +158,14 @@ def _str(x, default="") -> str:
     return clean_text(x) if isinstance(x, str) else default
 
 
+def _mistakes(t: dict) -> list:
+    """A test's ``mistakes`` read back: its strings, cleaned; a report from before the field, ``[mistake]``."""
+    listed = t.get("mistakes")
+    if isinstance(listed, list):
+        return [clean_text(m) for m in listed if isinstance(m, str)]
+    return [clean_text(t["mistake"])] if isinstance(t.get("mistake"), str) else []
+
+
 @dataclass(kw_only=True)
 class Report:
     """Everything the reports need about one graded submission.
@@ -187,6 +199,7 @@ class Report:
                "max_score": self.max_score,
                "tests": [{"name": t.name, "score": t.score, "max_score": t.max_score, "status": t.status,
                           "passed_cases": t.passed, "cases": t.total, "mistake": t.mistake,
+                          "mistakes": list(t.mistakes),
                           "off_limits": list(t.off_limits), "public_cases": t.public,
                           "public_passed_cases": t.public_passed, "output": t.output,
                           "public_output": t.public_output, "hidden_output": t.hidden_output}
@@ -212,6 +225,7 @@ class Report:
                 name=t["name"], score=_num(t["score"]), max_score=_num(t["max_score"]),
                 passed=_int(t["passed_cases"]), total=_int(t["cases"]), output=_str(t["output"]),
                 mistake=t.get("mistake") if isinstance(t.get("mistake"), str) else None,
+                mistakes=_mistakes(t),
                 off_limits=[x for x in t.get("off_limits", []) if isinstance(x, str)],
                 public=_int(t.get("public_cases", 0)), public_passed=_int(t.get("public_passed_cases", 0)),
                 public_output=_str(t.get("public_output", "")), hidden_output=_str(t.get("hidden_output", ""))))

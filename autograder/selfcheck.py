@@ -30,7 +30,10 @@ def grade_in_process(spec, functions: dict, public_only: bool = True, seed: int 
     Each value crosses the wire's format as it would from the sandbox, and
     while a function runs every off-limits and ruled-out call is recorded by
     the sandbox's spies (:class:`child.codeswap.Spies`; the real code still
-    runs, and the kernel is left as it was found).
+    runs, and the kernel is left as it was found).  Each call gets its own
+    copy of the inputs, compared after the call as in the sandbox
+    (:func:`child.wire.changed_arguments`): an argument changed in place fails
+    the case.
 
     Parameters
     ----------
@@ -53,9 +56,11 @@ def grade_in_process(spec, functions: dict, public_only: bool = True, seed: int 
         results = []
         for a in cases[g.name]:
             c = CaseResult(args=tuple(a), expected=g.expected_value(a))
+            args = wire.decode(wire.encode(list(a)))    # its own copy, as the sandbox's call gets
+            before = wire.snapshot(args)
             try:
                 with codeswap.Spies(watched) as used:
-                    value = fn(*wire.decode(wire.encode(list(a))))
+                    value = fn(*args)
                     if g.points_at is not None:  # symbolic answers are judged at numeric points
                         value = wire.evaluate_symbolic(value, g.points_at(a))
                 c.used = sorted(used)
@@ -65,6 +70,8 @@ def grade_in_process(spec, functions: dict, public_only: bool = True, seed: int 
                 break
             except Exception as exc:  # noqa: BLE001 - the student's error is feedback
                 c.value = wire.read_value(wire.error_value(exc))
+            finally:
+                c.changed = wire.changed_arguments(before, args)   # raise or not, as in the sandbox
             results.append(c)
         else:
             out[g.name] = score_function(g, results, len(g.public))

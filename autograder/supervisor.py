@@ -236,6 +236,7 @@ def _store_case(case_results, ev, defined, watched=None) -> bool:
         c.reason = "not defined: the submission has no top-level function with this name"
         return True
     c.value = wire.read_value(raw)
+    c.changed = wire.read_changed(ev.get("changed"), len(c.args))
     used = ev.get("used")
     for name in used[:MAX_USED] if isinstance(used, list) else []:
         _add_used(c, name, watched)      # added to what the channel's used lines said: never removes one

@@ -527,11 +527,15 @@ def run_function(fd, fn_request, namespace, budget: float) -> None:
     try:
         for k, raw in enumerate(fn_request["cases"]):
             codeswap.USED.clear()
+            changed = []
             if not callable(fn):
                 value = {"kind": "missing"}
             else:
+                args, before = None, None
                 try:
-                    result = fn(*wire.decode(raw))
+                    args = wire.decode(raw)
+                    before = wire.snapshot(args)
+                    result = fn(*args)
                     if points:
                         result = wire.evaluate_symbolic(result, points[k])
                     value = wire.encode_value(result)
@@ -539,7 +543,15 @@ def run_function(fd, fn_request, namespace, budget: float) -> None:
                     raise
                 except BaseException as exc:  # noqa: BLE001
                     value = wire.error_value(exc)
-            _send(fd, {"event": "case", "case": k, "value": value, "used": sorted(codeswap.USED)})
+                if before is not None:     # what the call did to its arguments, raise or not
+                    try:
+                        changed = wire.changed_arguments(before, args)
+                    except CellBudget:
+                        raise
+                    except Exception:  # noqa: BLE001 - never lose the case over it
+                        changed = []
+            _send(fd, {"event": "case", "case": k, "value": value, "used": sorted(codeswap.USED),
+                       "changed": changed})
     except CellBudget:
         _arm(0)
         _send(fd, {"event": "budget"})

@@ -42,7 +42,8 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = ["Value", "Symbol", "Raised", "encode", "decode", "encode_value", "error_value", "read_value",
-           "parse_line", "clean_text", "display_path", "evaluate_symbolic", "to_line", "short", "MAX_ELEMENTS", "MAX_LINE", "MAX_TEXT"]
+           "parse_line", "clean_text", "display_path", "evaluate_symbolic", "to_line", "short", "snapshot",
+           "changed_arguments", "read_changed", "MAX_ELEMENTS", "MAX_LINE", "MAX_TEXT"]
 
 #: The largest value (number of floats) a student's function may return.
 MAX_ELEMENTS = 10_000
@@ -231,6 +232,67 @@ def decode(obj):
             import sympy
             return sympy.Symbol(obj["__sym__"], real=True)
     return obj
+
+
+# ----------------------------------------------------------------------------- arguments changed in place
+
+
+def snapshot(args) -> list:
+    """What the decoded arguments hold, to tell after the call whether it changed them.
+
+    Arrays are kept as their bytes, shape and dtype; lists, tuples and dicts
+    element by element; anything else (a number, a string, a sympy symbol:
+    immutable) as the object itself.  See :func:`changed_arguments`.
+    """
+    return [_snap(a) for a in args]
+
+
+def _snap(x):
+    if type(x) is np.ndarray:
+        return ("nd", x.shape, x.dtype.str, x.tobytes())
+    if type(x) in (list, tuple):
+        return (type(x), [_snap(v) for v in x])
+    if type(x) is dict:
+        return ("map", [(_snap(k), _snap(v)) for k, v in x.items()])
+    return ("leaf", x)
+
+
+def _same(snap, x) -> bool:
+    """True when ``x`` still holds what ``snap`` recorded (exact types only: no student code runs here)."""
+    kind = snap[0]
+    if kind == "nd":
+        return type(x) is np.ndarray and x.shape == snap[1] and x.dtype.str == snap[2] and x.tobytes() == snap[3]
+    if kind == "map":
+        if type(x) is not dict or len(x) != len(snap[1]):
+            return False
+        return all(_same(ks, k) and _same(vs, v) for (ks, vs), (k, v) in zip(snap[1], x.items()))
+    if kind == "leaf":
+        return x is snap[1] or (type(x) is type(snap[1]) and x == snap[1])
+    return type(x) is kind and len(x) == len(snap[1]) and all(_same(s, v) for s, v in zip(snap[1], x))
+
+
+def changed_arguments(before: list, args) -> list:
+    """The positions (0-based) of the arguments a call changed in place, from their :func:`snapshot`.
+
+    An array written into, a list appended to or assigned, a dict changed, at
+    any depth.  Only the objects the grader sent are compared, by exact type
+    (a student's object put into a list counts as a change, and its own
+    ``__eq__`` is never called).
+    """
+    return [k for k, (snap, x) in enumerate(zip(before, args)) if not _same(snap, x)]
+
+
+def read_changed(obj, n_args: int) -> list:
+    """The ``changed`` field of a case line, checked: distinct positions below ``n_args``, else ``[]``.
+
+    A malformed field is read as "nothing changed": the only answer it could
+    forge is one that hides the function's own slip.
+    """
+    if not isinstance(obj, list) or len(obj) > n_args:
+        return []
+    if not all(type(k) is int and 0 <= k < n_args for k in obj) or len(set(obj)) != len(obj):
+        return []
+    return sorted(obj)
 
 
 # ----------------------------------------------------------------------------- child -> grader

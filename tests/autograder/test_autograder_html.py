@@ -142,7 +142,7 @@ def test_json_and_gradescope_unchanged_by_html(batch):
     for d in batch["json"]:
         for t in d["tests"]:
             assert set(t) == {"name", "score", "max_score", "status", "passed_cases", "cases", "mistake",
-                              "off_limits", "public_cases", "public_passed_cases", "output", "public_output",
+                              "mistakes", "off_limits", "public_cases", "public_passed_cases", "output", "public_output",
                               "hidden_output"}
         assert "html_cases" not in d and "failing" not in json.dumps(list(d))
     for g in batch["gs"]:
