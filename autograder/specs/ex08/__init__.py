@@ -17,15 +17,16 @@ in ``answers.py`` (see ``autograder/specs/README.md``).
 
 from __future__ import annotations
 
-from ..base import Graded, Spec, join_mistakes
+from ..base import Graded, Spec
 from . import answers, public
 
-MISTAKES = join_mistakes(public.HINTS, answers.WRONG)
+MISTAKES = public.mistakes(answers.WRONG)
 
 SPEC = Spec(
     exercise="ex08",
     title="Orientation",
-    version="1",
+    version="2",
+    n_hidden=16,
     functions=[
         Graded(name="matrix_from_axis_angle", points=3, compare_with="kinelib.orientation.matrix_from_axis_angle",
                generate=answers.axis_angle_cases, public=public.PUBLIC["matrix_from_axis_angle"],

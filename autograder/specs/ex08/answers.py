@@ -57,6 +57,33 @@ def axis_angle_cases(rng, n=8):
     return out
 
 
+def _rodrigues(a, t):
+    K = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
+    return np.eye(3) + math.sin(t) * K + (1 - math.cos(t)) * K @ K
+
+
+def _dominant_negative(rng):
+    """A unit axis whose largest component (in size) is negative: the symmetric part's column points −a."""
+    a = _unit(rng)
+    k = int(np.argmax(np.abs(a)))
+    return -a if a[k] > 0 else a
+
+
+def roundoff_identity(rng):
+    """R·Rᵀ of a random rotation as float arithmetic leaves it: symmetric, each diagonal entry a few ulps
+    above 1, so the trace is above 3 in any order of summation (an unclipped acos gives NaN)."""
+    Q = random_rotation(rng)
+    M = Q @ Q.T
+    M = 0.5 * (M + M.T)
+    np.fill_diagonal(M, np.maximum(np.diag(M), 1.0) + 2.0 ** -51)
+    return M
+
+
+def round_trip(R, k=4):
+    """R scaled by 1 + k ulps, as a rotation after float round trips: R·Rᵀ has trace just above 3."""
+    return np.asarray(R, dtype=float) * (1 + k * 2.0 ** -52)
+
+
 def rotation_cases(rng, n=8):
     out = [(random_rotation(rng),) for _ in range(n - 3)]
     a = _unit(rng)
@@ -65,6 +92,12 @@ def rotation_cases(rng, n=8):
     out.append((np.eye(3) + s * K + (1 - c) * K @ K,))
     out.append((_half_turn(_unit(rng)),))                     # exactly 180°
     out.append((np.eye(3),))                                  # the identity: ω = 0
+    # appended (the draws above unchanged): below 120°, where the skew part alone decides
+    out += [(_rodrigues(_unit(rng), float(rng.uniform(0.2, 2.0))),) for _ in range(2)]
+    # wide (130° .. 175°) about an axis whose symmetric column points the wrong way: the skew part's sign
+    out += [(_rodrigues(_dominant_negative(rng), float(rng.uniform(2.3, 3.05))),) for _ in range(2)]
+    out.append((_half_turn(_unit(rng)),))                     # another exact 180°
+    out += [(roundoff_identity(rng),) for _ in range(2)]     # ω = 0 by round-off: the clip decides
     return out
 
 
@@ -79,12 +112,21 @@ def rpy_from_matrix_cases(rng, n=8):
     out.append((_gimbal_lock(float(r), 1.0, float(y)),))
     out.append((_gimbal_lock(float(y), -1.0, float(r)),))
     out.append((_rx(float(r)) @ _rz(float(y)),))
+    # appended: gimbal lock at −90° (roll + yaw), where atan2(R₀₁, R₁₁) has the wrong sign, and two
+    # gimbal locks after a round trip (R₂₀ a hair past ±1)
+    for sign in (-1.0, -1.0):
+        r2, y2 = rng.uniform(-math.pi, math.pi, 2)
+        out.append((_gimbal_lock(float(r2), sign, float(y2)),))
+    for sign in (1.0, -1.0):
+        r2, y2 = rng.uniform(-math.pi, math.pi, 2)
+        out.append((round_trip(_gimbal_lock(float(r2), sign, float(y2)), 2),))
     return out
 
 
 def quaternion_cases(rng, n=8):
     out = [(tuple(float(x) for x in rng.normal(size=4) * rng.uniform(0.5, 2.0)),) for _ in range(n - 1)]
-    return out + [((0.0, 0.0, 0.0, 0.0),)]
+    # the zero quaternion, written three ways (the public case is (0, 0, 0, 0)): each is ValueError
+    return out + [((0.0, 0.0, 0.0, 0.0),), ((-0.0, 0.0, 0.0, 0.0),), ((0.0, 0.0, -0.0, -0.0),)]
 
 
 def slerp_cases(rng, n=8):
@@ -98,6 +140,17 @@ def slerp_cases(rng, n=8):
         out.append((tuple(float(x) for x in q0), tuple(float(x) for x in q1), t))
     q = out[0][0]
     out[-1] = (q, q, 0.4)                                      # equal ends: no division by sin Ω = 0
+    # appended: equal ends after a round trip (q·q a hair above 1: the clip of acos decides), and
+    # q against −q (the same rotation; q0·q1 a hair below −1 after the flip's round trip)
+    for _ in range(2):
+        p = rng.normal(size=4)
+        p = tuple(float(x) * (1 + 2.0 ** -51) for x in p / np.linalg.norm(p))
+        out.append((p, p, float(rng.uniform(0.1, 0.9))))
+    p = out[-1][0]
+    out.append((p, tuple(-x for x in p), 0.7))
+    # equal ends with q0·q1 exactly 1 (no round-off: acos(1) = 0 and the guard alone decides)
+    out += [((0.0, 1.0, 0.0, 0.0), (0.0, 1.0, 0.0, 0.0), float(rng.uniform(0.1, 0.9))),
+            ((0.0, 0.0, 0.0, -1.0), (0.0, 0.0, 0.0, -1.0), float(rng.uniform(0.1, 0.9)))]
     return out
 
 
@@ -108,6 +161,14 @@ def error_cases(rng, n=8):
     t = float(rng.uniform(2.0, 3.0))
     out.append((_rz(t), _rz(-t)))                              # goal·Rᵀ turns by 2t > π: the angle must wrap
     out.append((R, R))                                         # already there: ω = 0
+    # appended: already there after round trips (R·Rᵀ's trace a hair above 3: the clip decides), and
+    # two more exactly 180° apart
+    for k in (3, 5):
+        R2 = round_trip(random_rotation(rng), k)
+        out.append((R2, R2))
+    for _ in range(2):
+        R2 = random_rotation(rng)
+        out.append((_half_turn(_unit(rng)) @ R2, R2))
     return out
 
 
@@ -213,6 +274,38 @@ def rotvec_sin_times_axis(R):
     return 0.5 * np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
 
 
+@WRONG("rotation_vector_from_matrix", "arccos of (trace R − 1)/2 past 1 (no clip)")
+def rotvec_unclipped_arccos(R):
+    import numpy as np
+    R = np.asarray(R, dtype=float)
+    with np.errstate(invalid="ignore"):
+        theta = np.arccos((np.trace(R) - 1) / 2)             # NaN when round-off puts it past 1
+    if np.isclose(theta, 0):
+        return np.zeros(3)
+    v = 0.5 * np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    if theta > 2.0 or np.isnan(theta):
+        B = 0.5 * (R + R.T) - np.cos(theta) * np.eye(3)
+        k = int(np.argmax(np.diag(B)))
+        a = B[:, k] / np.linalg.norm(B[:, k])
+        return -theta * a if a @ v < 0 else theta * a
+    return theta * v / np.sin(theta)
+
+
+@WRONG("rotation_vector_from_matrix", "axis sign from the symmetric part alone")
+def rotvec_axis_sign_unchecked(R):
+    import numpy as np
+    R = np.asarray(R, dtype=float)
+    v = 0.5 * np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    s = np.linalg.norm(v)
+    c = np.clip((np.trace(R) - 1) / 2, -1, 1)
+    theta = np.arctan2(s, c)
+    if c > -0.5:
+        return v * (theta / s) if s > 0 else np.zeros(3)
+    B = 0.5 * (R + R.T) - c * np.eye(3)
+    k = int(np.argmax(np.diag(B)))
+    return theta * B[:, k] / np.linalg.norm(B[:, k])      # the sign of a never checked against v
+
+
 # ----------------------------------------------------------------------------- known mistakes: roll, pitch, yaw
 
 
@@ -263,6 +356,28 @@ def rpy_from_matrix_no_gimbal_lock(R):
     R = np.asarray(R, dtype=float)
     return np.array([np.arctan2(R[2, 1], R[2, 2]), np.arctan2(-R[2, 0], np.hypot(R[0, 0], R[1, 0])),
                      np.arctan2(R[1, 0], R[0, 0])])
+
+
+@WRONG("rpy_from_matrix", "asin of −R₂₀ past 1 (no clip)")
+def rpy_from_matrix_unclipped_asin(R):
+    import math
+    import numpy as np
+    R = np.asarray(R, dtype=float)
+    pitch = math.asin(-R[2, 0])                              # raises when round-off puts R₂₀ past ±1
+    if abs(math.cos(pitch)) < 1e-9:
+        return np.array([math.atan2(-R[1, 2], R[1, 1]), pitch, 0.0])
+    return np.array([math.atan2(R[2, 1], R[2, 2]), pitch, math.atan2(R[1, 0], R[0, 0])])
+
+
+@WRONG("rpy_from_matrix", "gimbal lock: roll with the wrong signs")
+def rpy_from_matrix_gimbal_r01(R):
+    import numpy as np
+    R = np.asarray(R, dtype=float)
+    cp = np.hypot(R[0, 0], R[1, 0])
+    pitch = np.arctan2(-R[2, 0], cp)
+    if cp < 1e-9:
+        return np.array([np.arctan2(R[0, 1], R[1, 1]), pitch, 0.0])   # right at +90°, −(roll + yaw) at −90°
+    return np.array([np.arctan2(R[2, 1], R[2, 2]), pitch, np.arctan2(R[1, 0], R[0, 0])])
 
 
 @WRONG("rpy_from_matrix", "RPY order reversed")
@@ -341,6 +456,19 @@ def quaternion_no_zero_check(q):
                      [2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z]])
 
 
+@WRONG("matrix_from_quaternion", "another exception than ValueError")
+def quaternion_zero_division(q):
+    import numpy as np
+    q = np.asarray(q, dtype=float)
+    n = float(np.linalg.norm(q))
+    if n == 0:
+        raise ZeroDivisionError("the zero quaternion")
+    w, x, y, z = q / n
+    return np.array([[w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                     [2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x)],
+                     [2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z]])
+
+
 # ----------------------------------------------------------------------------- known mistakes: slerp
 
 
@@ -387,6 +515,20 @@ def slerp_weights_swapped(q0, q1, t):
     return (np.sin(t * omega) * q0 + np.sin((1 - t) * omega) * q1) / np.sin(omega)
 
 
+@WRONG("quaternion_slerp", "acos of q0·q1 past 1 (no clip)")
+def slerp_unclipped_acos(q0, q1, t):
+    import math
+    import numpy as np
+    q0, q1 = np.asarray(q0, dtype=float), np.asarray(q1, dtype=float)
+    d = float(q0 @ q1)
+    if d < 0:
+        q1, d = -q1, -d
+    omega = math.acos(d)                                     # raises when round-off puts d past 1
+    if math.sin(omega) < 1e-9:
+        return q0
+    return (math.sin((1 - t) * omega) * q0 + math.sin(t * omega) * q1) / math.sin(omega)
+
+
 # ----------------------------------------------------------------------------- known mistakes: the orientation error
 
 
@@ -429,6 +571,11 @@ def error_rpy_difference(R_goal, R):
     return rpy(R_goal) - rpy(R)
 
 
+@WRONG("orientation_error", "difference of rotation vectors")
+def error_rotation_vector_difference(R_goal, R):
+    return _log_map(R_goal) - _log_map(R)
+
+
 @WRONG("orientation_error", "angle not wrapped")
 def error_angle_not_wrapped(R_goal, R):
     import numpy as np
@@ -467,3 +614,14 @@ def error_no_half_turn(R_goal, R):
         return np.zeros(3)
     with np.errstate(divide="ignore", invalid="ignore"):
         return theta / (2 * np.sin(theta)) * v
+
+
+@WRONG("orientation_error", "arccos of (trace − 1)/2 past 1 (no clip)")
+def error_unclipped_arccos(R_goal, R):
+    import numpy as np
+    E = np.asarray(R_goal, dtype=float) @ np.asarray(R, dtype=float).T
+    with np.errstate(invalid="ignore"):
+        theta = np.arccos((np.trace(E) - 1) / 2)             # NaN when round-off puts it past 1
+    if np.isclose(theta, 0):
+        return np.zeros(3)
+    return _log_map(E) if not np.isnan(theta) else np.full(3, np.nan)
