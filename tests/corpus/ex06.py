@@ -112,7 +112,7 @@ def lift_angle_for_z(z):
     q_max = math.asin(47 / 66)
     s = max(-1.0, min(1.0, (z - 21.0) / 66.0))
     return min(q_max, math.asin(s))
-'''),
+''', named='limits ignored'),
     # --------------------------------------------------------------- Part 2: the head
     Slip("head_angle_to_look_at", "head clamp before the wrap", _HEAD.format(
         hx="+ 10.0", sign="+", wrap="q = min(math.radians(44.5), max(math.radians(-25.0), q))",
@@ -133,7 +133,8 @@ def head_angle_to_look_at(x, z):
 ''', named="aimed from the camera's rest position"),
     Slip("head_angle_to_look_at", "no clamp", _HEAD.format(hx="+ 10.0", sign="+", wrap=_HEAD_WRAP, ret="q"),
          named="head limits ignored"),
-    Slip("head_angle_to_look_at", "pivot at x = +10", _HEAD.format(hx="- 10.0", sign="+", wrap=_HEAD_WRAP, ret=_HEAD_CLAMP)),
+    Slip("head_angle_to_look_at", "pivot at x = +10", _HEAD.format(hx="- 10.0", sign="+", wrap=_HEAD_WRAP, ret=_HEAD_CLAMP),
+         named="pivot ahead of the base origin (x = +10)"),
     Slip("head_angle_to_look_at", "degrees", _HEAD.format(
         hx="+ 10.0", sign="+", wrap=_HEAD_WRAP, ret="math.degrees(" + _HEAD_CLAMP + ")"), named="degrees"),
     # --------------------------------------------------------------- Part 3: turn and drive
@@ -147,7 +148,7 @@ def turn_and_drive(x, y, shoulder):
     cx, cy = x + 19.0, y
     lift_ahead = -39.0 + 66.0 * math.cos(shoulder)
     return (math.atan2(cy, cx), abs(math.hypot(cx, cy) - 19.0 - lift_ahead))
-'''),
+''', named='abs() on the distance'),
     Slip("turn_and_drive", "the lift left out", '''
 def turn_and_drive(x, y, shoulder):
     cx, cy = x + 19.0, y
@@ -184,14 +185,14 @@ def turn_and_drive(x, y, shoulder):
     Slip("calliope_look_at", "tilt axis at 618.774", _look(tilt_z="618.774"),
          named="tilt axis at 618.774 mm (NECK:tilt's d = 62 left out)"),
     Slip("calliope_look_at", "camera offset ignored", _look(gamma="0.0"), named="camera offset ignored"),
-    Slip("calliope_look_at", "pan from the base origin", _look(pan_x="0.0"), named="pan from the base origin"),
-    Slip("calliope_look_at", "clamped fallback pair not clamped", _look(fallback="facing")),
+    Slip("calliope_look_at", "pan from the base origin", _look(pan_x="0.0"), named='pan axis at the base origin'),
+    Slip("calliope_look_at", "clamped fallback pair not clamped", _look(fallback="facing"), named='pan/tilt limits ignored'),
     # --------------------------------------------------------------- Part 5: the arm
     Slip("calliope_arm_ik", "a duplicate boundary solution dropped", _arm(
         ret="solutions[:1] if len(solutions) == 2 and abs(c2) == 1.0 else solutions"),
         named="one entry on the boundary"),
     Slip("calliope_arm_ik", "no clip at the stretched boundary", _arm(
-        reach="if abs(c2) > 1:\n        return []")),
+        reach="if abs(c2) > 1:\n        return []"), named='no clip of c2 at the boundary'),
     Slip("calliope_arm_ik", "None when unreachable", _arm(ret="solutions or None"), named="None instead of []"),
     Slip("calliope_arm_ik", "elbow up first", _arm(signs="(-1, +1)"), named="elbow up first"),
     Slip("calliope_arm_ik", "elbow down only", _arm(signs="(+1,)"), named="only one branch"),

@@ -42,8 +42,8 @@ MISTAKES = join_mistakes(public.HINTS, answers.WRONG)
 SPEC = Spec(
     exercise="ex06",
     title="Inverse kinematics for Cozmo and Calliope",
-    version="3",
-    n_hidden=12,
+    version="4",
+    n_hidden=16,
     functions=[
         Graded(name="lift_angle_for_z", points=2,
                expected=answers.expected_lift_angle_for_z, generate=answers.z_cases,

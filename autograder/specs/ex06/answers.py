@@ -154,6 +154,10 @@ def look_cases(rng, n=10):
     for lo_deg, hi_deg in ((-170, -120), (110, 160)):
         b, r = math.radians(float(rng.uniform(lo_deg, hi_deg))), float(rng.uniform(60, 200))
         out.append((round(HEAD_X + r * math.cos(b), 3), round(HEAD_Z + r * math.sin(b), 3)))
+    # appended: a second point behind the pivot, a little above it (the wrap decides)
+    rho = float(rng.uniform(60, 200))
+    eps = float(rng.uniform(0.2, 0.8)) * math.asin(CAM_BELOW / rho)
+    out.append((round(HEAD_X - rho * math.cos(eps), 3), round(HEAD_Z + rho * math.sin(eps), 3)))
     return out
 
 
@@ -168,6 +172,10 @@ def turn_cases(rng, n=8):
     a = float(rng.uniform(-math.pi, math.pi))
     r = float(rng.uniform(30, 40))
     out.append((round(r * math.cos(a) + COR_X, 3), round(r * math.sin(a), 3), float(rng.uniform(-0.19, 0.3))))
+    # appended: two more objects closer to cor than the lift point (a negative drive)
+    for _ in range(2):
+        a, r = float(rng.uniform(-math.pi, math.pi)), float(rng.uniform(30, 40))
+        out.append((round(r * math.cos(a) + COR_X, 3), round(r * math.sin(a), 3), float(rng.uniform(-0.19, 0.3))))
     return out
 
 
@@ -193,6 +201,11 @@ def calliope_look_cases(rng, n=10):
     out.append(at(side * float(rng.uniform(155, 175)), d * math.cos(b), d * math.sin(b)))
     # on the pan axis itself (any pan), above or below the head
     out.append((PAN_X, 0.0, round(float(rng.choice([rng.uniform(800, 2000), rng.uniform(-300, 550)])), 3)))
+    # appended: a second steeply-below point (turned round, the tilt wrapped) and a second "neither"
+    d, b = float(rng.uniform(400, 1500)), math.radians(float(rng.uniform(-75, -55)))
+    out.append(at(side * float(rng.uniform(155, 179)), d * math.cos(b), d * math.sin(b)))
+    d, b = float(rng.uniform(300, 1500)), math.radians(float(rng.uniform(-15, 12)))
+    out.append(at(-side * float(rng.uniform(155, 175)), d * math.cos(b), d * math.sin(b)))
     return out
 
 
@@ -244,6 +257,21 @@ def arm_cases(rng, n=9):
     bx, by = BASE_AXIS
     out.append((round(bx + a * math.cos(psi), 3), round(by + a * math.sin(psi), 3),
                 round(float(rng.uniform(0, 300)), 3), round(float(rng.uniform(-1.5, 1.5)), 3)))
+    # appended: a second stretched boundary, and a second target reachable only outside the base's limits
+    for _ in range(4000):
+        q = draw()
+        q[2] = 0.0
+        args = _arm_target(q)
+        if _faces(q, args) and stretched(q, args):
+            out.append(args)
+            break
+    for _ in range(4000):
+        q = [float(rng.uniform(math.radians(85), math.radians(200))), *draw()[1:]]
+        args = _arm_target(q)
+        plane = _arm_plane(*args)
+        if _faces(q, args) and not expected_arm(*args) and plane is not None and plane[3] ** 2 <= 1:
+            out.append(args)
+            break
     return out
 
 
@@ -292,6 +320,15 @@ def head_from_camera_rest(x, z):
     return min(math.radians(44.5), max(math.radians(-25.0), q))
 
 
+@WRONG("head_angle_to_look_at", "pivot ahead of the base origin (x = +10)")
+def head_pivot_ahead(x, z):
+    import math
+    dx, dz = x - 10.0, z - 35.0
+    q = math.atan2(dz, dx) + math.asin(min(1.0, 7.5 / math.hypot(dx, dz)))
+    q = math.pi - (math.pi - q) % (2 * math.pi)
+    return min(math.radians(44.5), max(math.radians(-25.0), q))
+
+
 @WRONG("head_angle_to_look_at", "offset on the wrong side")
 def head_offset_wrong_side(x, z):
     import math
@@ -336,6 +373,13 @@ def turn_about_base_origin(x, y, shoulder):
 def turn_lift_forgotten(x, y, shoulder):
     import math
     return (math.atan2(y, x + 19.0), math.hypot(x + 19.0, y) - 19.0)
+
+
+@WRONG("turn_and_drive", "abs() on the distance")
+def turn_abs_distance(x, y, shoulder):
+    import math
+    cx = x + 19.0
+    return (math.atan2(y, cx), abs(math.hypot(cx, y) - 19.0 - (-39.0 + 66.0 * math.cos(shoulder))))
 
 
 @WRONG("turn_and_drive", "cor on the wrong side")
@@ -442,6 +486,11 @@ def look_offset_ignored(x, y, z):
 @WRONG("calliope_look_at", "pan from the base origin")
 def look_pan_from_origin(x, y, z):
     return _look(x, y, z, pan_from_origin=True)
+
+
+@WRONG("calliope_look_at", "pan axis at the base origin")
+def look_pan_axis_at_origin(x, y, z):
+    return _look(x + PAN_X, y, z)      # the whole neck measured from BaseFrame's origin
 
 
 @WRONG("calliope_look_at", "degrees")

@@ -56,14 +56,26 @@ HEADING0 = math.radians(math.degrees(BASE_THETA) + math.degrees(BASE_Q_OFFSET))
 # ----------------------------------------------------------------------------- the public cases
 
 PUBLIC = {
-    "lift_angle_for_z": [(21.0,), (54.0,), (200.0,)],
-    "head_angle_to_look_at": [(100.0, 27.5), (200.0, 100.0), (60.0, 200.0)],
-    "turn_and_drive": [(27.0, 0.0, 0.0), (-19.0, 100.0, 0.0), (60.0, 80.0, 0.3)],
+    # below the lower limit with asin defined, at the shoulder, inside, far above
+    "lift_angle_for_z": [(21.0,), (54.0,), (200.0,), (0.0,)],
+    # the last: behind the pivot, a little above it (β + asin(7.5/ρ) passes π: the wrap decides, −25°)
+    "head_angle_to_look_at": [(100.0, 27.5), (200.0, 100.0), (60.0, 200.0), (-109.93, 38.753)],
+    # the last: straight behind cor and close, turn π and a negative drive
+    "turn_and_drive": [(27.0, 0.0, 0.0), (-19.0, 100.0, 0.0), (60.0, 80.0, 0.3), (-60.0, 0.0, 0.0)],
+    # the last: behind and steeply below, turned round with the tilt wrapped from beyond π
     "calliope_look_at": [(1000.0, 0.0, 733.085), (500.0, 300.0, 200.0), (-600.0, -50.0, 1400.0),
-                         (-500.0, 100.0, 700.0)],
+                         (-500.0, 100.0, 700.0), (-300.273, 58.71, -44.272)],
+    # then: the stretched boundary (elbow 0; c2 = 1 + 2e-16 by round-off, both entries), one where the
+    # wrap decides (the raw wrist is below −π), and one reachable only with ARM:base past 75° ([])
     "calliope_arm_ik": [(523.685, 72.165, 50.98, -0.7), (300.0, -150.0, 60.0, -math.pi / 2),
-                        (900.0, 200.0, 100.0, 0.0)],
+                        (900.0, 200.0, 100.0, 0.0),
+                        (177.27747441520296, -272.7260992030916, 455.98258709952165, 0.5),
+                        (197.455, 77.859, 170.336, 0.923), (-20.039, 115.42, -176.227, -1.34)],
 }
+
+#: How far outside a joint's limits an answer's angle may be: a few float32 ulps at ±π (float32's eps is
+#: 1.2e-7 relative), so an honest float32 answer exactly at a limit (±150°, a clamped look-at) passes.
+LIMIT_TOL = 1e-6
 
 # ----------------------------------------------------------------------------- kinelib (the grader trusts it)
 
@@ -73,7 +85,7 @@ def _w(a) -> float:
     return float(wrap_angle(a))
 
 
-def _in_arm_limits(q, slack=1e-9):
+def _in_arm_limits(q, slack=1e-9):     # the expected values' own rule (float64, as the statement's)
     return all(lo - slack <= t <= hi + slack for t, (lo, hi) in zip(q, ARM_LIMITS))
 
 
@@ -175,7 +187,7 @@ def judge_calliope_look_at(args, expected, got: Value) -> Outcome:
         return Outcome(False, f"no (pan, tilt) inside ±150° looks at this point (behind the robot, near the "
                               f"tilt axis's height): the task asks for the facing pair clamped into the limits, "
                               f"{short(fallback)}{_degrees_note(arr, fallback)}")
-    if not (lo - 1e-9 <= pan <= hi + 1e-9 and lo - 1e-9 <= tilt <= hi + 1e-9):
+    if not (lo - LIMIT_TOL <= pan <= hi + LIMIT_TOL and lo - LIMIT_TOL <= tilt <= hi + LIMIT_TOL):
         return Outcome(False, f"(pan, tilt) = {short(arr)} is outside the neck's limits ±150°"
                               f"{_degrees_note(arr, expected)}")
     T = _calliope().transform("CameraFrame", "BaseFrame", {"NECK:pan": pan, "NECK:tilt": tilt})
@@ -209,7 +221,7 @@ def judge_arm(args, expected, got: Value) -> Outcome:
         if not np.all(np.isfinite(sol)):
             return Outcome(False, f"solution {k} contains NaN: " + _NAN_HINT)
         sol_w = [_w(float(a)) for a in sol]
-        if not _in_arm_limits(sol_w):
+        if not _in_arm_limits(sol_w, slack=LIMIT_TOL):
             return Outcome(False, f"solution {k} {short(sol)} is outside the joint limits"
                                   f"{_degrees_note(rows, expected)}")
         tip = gripper_position(sol_w)
@@ -232,6 +244,29 @@ def judge_arm(args, expected, got: Value) -> Outcome:
 
 
 # ----------------------------------------------------------------------------- detectors (``detect``)
+
+
+def _boundary_refused(args, expected, got: Value) -> bool:
+    """On the stretched boundary (two coinciding entries expected): [] or NaN, or the ValueError of
+    math.sqrt(1 − c2²) with c2 a hair past 1 — what an unclipped c2 gives there."""
+    if not (isinstance(expected, list) and len(expected) == 2 and angles_close(expected[0], expected[1])):
+        return False
+    if got.error:
+        return "ValueError" in got.error
+    return got.array is not None and (got.array.size == 0 or bool(np.any(np.isnan(got.array))))
+
+
+def _cor_ahead(args, expected, got: Value) -> bool:
+    """The turn taken about a cor 19 mm *ahead* of the base origin (x − 19), the drive from there
+    with or without the 19 mm."""
+    x, y, shoulder = args
+    if got.array is None or got.array.size != 2:
+        return False
+    turn, drive = (float(v) for v in got.array.reshape(-1))
+    lift = SHOULDER_X + LIFT * math.cos(shoulder)
+    far = math.hypot(x + COR_X, y)
+    return angles_close(turn, math.atan2(y, x + COR_X)) and any(
+        abs(drive - d) <= 1e-6 * (1 + abs(d)) for d in (far + COR_X - lift, far - COR_X - lift))
 
 
 def _none_where_empty(args, expected, got: Value) -> bool:
@@ -274,6 +309,8 @@ HINTS = {
         ("head limits ignored", "the head moves only within −25° .. 44.5°; " + _CLAMP),
         ("offset on the wrong side", "the optical axis is *below* the pivot: q = β + asin(7.5 / ρ), not "
          "β − asin(7.5 / ρ)"),
+        ("pivot ahead of the base origin (x = +10)", "the head pivot is 10 mm *behind* the base origin, H = (−10, 0, "
+         "35): D = (x + 10, z − 35)"),
         ("aimed from the camera's rest position", "the camera moves when the head turns: aim from the pivot, with "
          "the 7.5 mm offset: q = β + asin(7.5 / ρ)"),
         ("camera offset ignored (aimed from the pivot)", "the optical axis runs 7.5 mm below the head pivot, so "
@@ -281,11 +318,13 @@ HINTS = {
         ("degrees", _DEGREES),
     ],
     "turn_and_drive": [
+        ("abs() on the distance", "the distance is negative when the object is closer to cor than the lift point "
+         "is (19 + ℓ): drive backwards, do not take its absolute value"),
         ("turned about the base origin", "Cozmo turns about its centre of rotation (cor, 19 mm behind the base "
          "origin), not about the base origin"),
         ("lift offset forgotten", "it is the lift point, ℓ = −39 + 66·cos(shoulder) ahead of the base origin, that "
          "must end above the object"),
-        ("cor on the wrong side", "cor is 19 mm *behind* the base origin (x = −19)"),
+        ("cor on the wrong side", "cor is 19 mm *behind* the base origin (x = −19)", _cor_ahead),
         ("cor-to-base 19 mm left out of the drive", "after the turn the lift point is 19 + ℓ ahead of cor (19 mm "
          "from cor to the base origin, then ℓ): drive |object − cor| − 19 − ℓ"),
         ("shoulder ahead of the base origin (+39)", "the shoulder is 39 mm *behind* the base origin: "
@@ -307,13 +346,16 @@ HINTS = {
         ("camera offset ignored", "the optical axis runs 52.311 mm above the tilt axis: tilt = β − asin(52.311 / "
          "|D|), not just β"),
         ("pan from the base origin", "the pan axis is at x = 32.685 mm, not at the BaseFrame origin"),
+        ("pan axis at the base origin", "the pan axis is at x = 32.685 mm, not at the BaseFrame origin: measure both "
+         "the pan angle and the distance ρ from it"),
         ("degrees", _DEGREES),
     ],
     "calliope_arm_ik": [
         ("one entry on the boundary", "on the boundary of the reach (c2 = 1) the two elbows coincide: return both "
          "entries, as in Exercise 5"),
-        ("no clip of c2 at the boundary", "on the boundary of the reach round-off can put c2 just past 1: clip it "
-         "into [−1, 1] before the square root, as the text says"),
+        ("no clip of c2 at the boundary", "on the boundary of the reach (the arm stretched, elbow 0) round-off "
+         "can put c2 a hair past 1: that target is reachable, not out of reach — clip c2 into [−1, 1] before the "
+         "square root (past it by more than 1e-12 it is out of reach), as the text says", _boundary_refused),
         ("None instead of []", "when there is no solution return [] (an empty list), not None", _none_where_empty),
         ("reached over the back too", "only the configurations facing the target (the target ahead along the arm "
          "plane); leave out those reaching back over the arm's own base"),
