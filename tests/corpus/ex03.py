@@ -32,7 +32,7 @@ def dh_matrix(d, theta, r, alpha):
     Slip("dh_matrix", "RotX before the translations", '''
 def dh_matrix(d, theta, r, alpha):
     return rot_z(theta) @ rot_x(alpha) @ translate(r, 0, d)
-'''),
+''', named='RotX(α) before the translations'),
     Slip("dh_matrix", "d and r swapped", '''
 def dh_matrix(d, theta, r, alpha):
     return rot_z(theta) @ translate(0, 0, r) @ translate(d, 0, 0) @ rot_x(alpha)
@@ -44,15 +44,15 @@ def dh_matrix(d, theta, r, alpha):
     Slip("dh_matrix", "cozmo-tools' inverse (parent into joint)", '''
 def dh_matrix(d, theta, r, alpha):
     return invert_transform(rot_z(theta) @ translate(0, 0, d) @ translate(r, 0, 0) @ rot_x(alpha))
-'''),
+''', named='the inverse (parent into joint)'),
     Slip("dh_matrix", "alpha turned the other way", '''
 def dh_matrix(d, theta, r, alpha):
     return rot_z(theta) @ translate(0, 0, d) @ translate(r, 0, 0) @ rot_x(-alpha)
-'''),
+''', named='α turned the other way'),
     Slip("dh_matrix", "theta and d in the other argument order", '''
 def dh_matrix(theta, d, r, alpha):
     return rot_z(theta) @ translate(0, 0, d) @ translate(r, 0, 0) @ rot_x(alpha)
-'''),
+''', named='d and θ swapped'),
     # --------------------------------------------------------------- Part 2: chain_fk
     Slip("chain_fk", "each factor on the left", '''
 def chain_fk(dh_rows, q):
@@ -74,7 +74,7 @@ def chain_fk(dh_rows, q):
     for (d, theta, r, alpha), qi in zip(dh_rows, q):
         T = T @ dh_matrix(d, theta + qi, r, alpha)
     return T
-'''),
+''', named='RotZ(q) before the DH matrix'),
     Slip("chain_fk", "the last joint left out", '''
 def chain_fk(dh_rows, q):
     T = np.eye(4)
@@ -83,7 +83,7 @@ def chain_fk(dh_rows, q):
         if k < len(q) - 1:
             T = T @ rot_z(qi)
     return T
-'''),
+''', named="last joint's q left out"),
     Slip("chain_fk", "the joint angles forgotten", '''
 def chain_fk(dh_rows, q):
     T = np.eye(4)
@@ -122,16 +122,16 @@ def frame_to_frame(parent, to_parent, i, j):
         return T
 
     return invert_transform(up_to_c(j)) @ up_to_c(i)
-'''),
+''', named='the root as i'),
     # --------------------------------------------------------------- Part 4: standard DH to tree rows
     Slip("standard_to_tree", "the table as it is", '''
 def standard_to_tree(table):
     return [tuple(row) for row in table]
-''', named='q in the same row'),
+''', named='the table as it is'),
     Slip("standard_to_tree", "the zero row at the end", '''
 def standard_to_tree(table):
     return [tuple(row) for row in table] + [(0.0, 0.0, 0.0, 0.0)]
-'''),
+''', named='q in the same row'),
     Slip("standard_to_tree", "offsets dropped", '''
 def standard_to_tree(table):
     return [(0.0, 0.0, 0.0, 0.0)] + [(d, 0.0, a, alpha) for d, theta, a, alpha in table]
@@ -139,7 +139,7 @@ def standard_to_tree(table):
     Slip("standard_to_tree", "theta negated", '''
 def standard_to_tree(table):
     return [(0.0, 0.0, 0.0, 0.0)] + [(d, -theta, a, alpha) for d, theta, a, alpha in table]
-'''),
+''', named='offset negated'),
     Slip("standard_to_tree", "d and theta swapped", '''
 def standard_to_tree(table):
     return [(0.0, 0.0, 0.0, 0.0)] + [(theta, d, a, alpha) for d, theta, a, alpha in table]

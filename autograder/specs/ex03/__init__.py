@@ -30,7 +30,8 @@ MISTAKES = join_mistakes(public.HINTS, answers.WRONG)
 SPEC = Spec(
     exercise="ex03",
     title="Reference frames, chains and trees",
-    version="4",
+    version="5",
+    n_hidden=12,
     functions=[
         Graded(name="dh_matrix", points=3, compare_with="kinelib.dh_matrix",
                generate=answers.dh_cases, public=public.PUBLIC["dh_matrix"], compare=compare_pose,

@@ -101,7 +101,16 @@ def tree_cases(rng, n=8):
         parent, to_parent = random_tree(rng, int(rng.integers(4, 9)))
         i, j = (str(x) for x in rng.choice(sorted(parent), 2, replace=False))
         cases.append((parent, to_parent, i, j))
-    return cases[:n]
+    cases = cases[:n]
+    # appended (the draws above unchanged): two more cousins below a common ancestor that is not the
+    # root, and a second case with i the root
+    for a, b in (("f3", "f4"), ("f5", "f2")):
+        parent = {"f0": None, "f1": "f0", "f2": "f1", "f3": "f2", "f4": "f1", "f5": "f4"}
+        to_parent = {f: random_pose(rng) for f in parent if parent[f] is not None}
+        cases.append((parent, to_parent, a, b))
+    parent, to_parent = _chain_tree(rng, 5)
+    cases.append((parent, to_parent, "f0", max(parent, key=lambda f: (_depth(parent, f), f))))
+    return cases
 
 
 def _standard_table(rng, n):
@@ -171,6 +180,60 @@ def dh_matrix_degrees(d, theta, r, alpha):
                      [0, sa, ca, d], [0, 0, 0, 1.0]])
 
 
+@WRONG("dh_matrix", "the inverse (parent into joint)")
+def dh_matrix_inverse(d, theta, r, alpha):
+    import numpy as np
+    ct, st, ca, sa = np.cos(theta), np.sin(theta), np.cos(alpha), np.sin(alpha)
+    T = np.array([[ct, -st * ca, st * sa, r * ct], [st, ct * ca, -ct * sa, r * st], [0, sa, ca, d], [0, 0, 0, 1.0]])
+    R, t = T[:3, :3], T[:3, 3]
+    out = np.eye(4)
+    out[:3, :3], out[:3, 3] = R.T, -R.T @ t
+    return out
+
+
+@WRONG("dh_matrix", "RotX(α) before the translations")
+def dh_matrix_rot_x_first(d, theta, r, alpha):
+    import numpy as np
+    ct, st, ca, sa = np.cos(theta), np.sin(theta), np.cos(alpha), np.sin(alpha)
+    rz = np.array([[ct, -st, 0, 0], [st, ct, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+    rx = np.array([[1, 0, 0, 0], [0, ca, -sa, 0], [0, sa, ca, 0], [0, 0, 0, 1.0]])
+    tr = np.eye(4)
+    tr[:3, 3] = [r, 0, d]
+    return rz @ rx @ tr
+
+
+@WRONG("dh_matrix", "α turned the other way")
+def dh_matrix_alpha_negated(d, theta, r, alpha):
+    import numpy as np
+    ct, st, ca, sa = np.cos(theta), np.sin(theta), np.cos(-alpha), np.sin(-alpha)
+    return np.array([[ct, -st * ca, st * sa, r * ct], [st, ct * ca, -ct * sa, r * st], [0, sa, ca, d], [0, 0, 0, 1.0]])
+
+
+@WRONG("dh_matrix", "d and θ swapped")
+def dh_matrix_d_theta_swapped(theta, d, r, alpha):
+    import numpy as np
+    ct, st, ca, sa = np.cos(theta), np.sin(theta), np.cos(alpha), np.sin(alpha)
+    return np.array([[ct, -st * ca, st * sa, r * ct], [st, ct * ca, -ct * sa, r * st], [0, sa, ca, d], [0, 0, 0, 1.0]])
+
+
+@WRONG("chain_fk", "last joint's q left out")
+def chain_fk_last_q_left_out(dh_rows, q):
+    import numpy as np
+    T = np.eye(4)
+    for k, (row, qi) in enumerate(zip(dh_rows, q)):
+        T = T @ _dh_then_q(*row, qi if k < len(q) - 1 else 0.0)
+    return T
+
+
+def _dh_then_q(d, theta, r, alpha, q):
+    """dh_matrix(d, θ, r, α)·RotZ(q), written out (the wrong versions' building block)."""
+    import numpy as np
+    ct, st, ca, sa = np.cos(theta), np.sin(theta), np.cos(alpha), np.sin(alpha)
+    dh = np.array([[ct, -st * ca, st * sa, r * ct], [st, ct * ca, -ct * sa, r * st], [0, sa, ca, d], [0, 0, 0, 1.0]])
+    cq, sq = np.cos(q), np.sin(q)
+    return dh @ np.array([[cq, -sq, 0, 0], [sq, cq, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+
+
 @WRONG("chain_fk", "q never applied")
 def chain_fk_without_q(dh_rows, q):
     import numpy as np
@@ -222,13 +285,28 @@ def frame_to_frame_inverse(parent, to_parent, i, j):
     return np.linalg.inv(to_root(i)) @ to_root(j)
 
 
+def _top(parent, i, j, lca):
+    """Where a wrong version's walk up from i and from j ends: the root, or (``lca``) their lowest common ancestor."""
+    up, f = [], i
+    while f is not None:
+        up.append(f)
+        f = parent[f]
+    if not lca:
+        return up[-1]
+    f = j
+    while f not in up:
+        f = parent[f]
+    return f
+
+
 @WRONG("frame_to_frame", "multiplication order reversed")
-def frame_to_frame_wrong_order(parent, to_parent, i, j):
+def frame_to_frame_wrong_order(parent, to_parent, i, j, lca=False):
     import numpy as np
+    c = _top(parent, i, j, lca)
 
     def to_root(f):
         T = np.eye(4)
-        while parent[f] is not None:
+        while f != c:
             T = np.asarray(to_parent[f], dtype=float) @ T
             f = parent[f]
         return T
@@ -236,12 +314,13 @@ def frame_to_frame_wrong_order(parent, to_parent, i, j):
 
 
 @WRONG("frame_to_frame", "chain to the ancestor multiplied backwards")
-def frame_to_frame_up_chain_reversed(parent, to_parent, i, j):
+def frame_to_frame_up_chain_reversed(parent, to_parent, i, j, lca=False):
     import numpy as np
+    c = _top(parent, i, j, lca)
 
     def to_root(f):
         T = np.eye(4)
-        while parent[f] is not None:
+        while f != c:
             T = T @ np.asarray(to_parent[f], dtype=float)
             f = parent[f]
         return T
@@ -258,6 +337,29 @@ def frame_to_frame_only_up(parent, to_parent, i, j):
     return T
 
 
+@WRONG("frame_to_frame", "the root as i")
+def frame_to_frame_root_as_i(parent, to_parent, i, j):
+    import numpy as np
+    if parent[i] is None:
+        raise KeyError(i)           # the walk up from i starts at its parent: none for the root
+
+    def up(f):
+        chain = [f]
+        while parent[chain[-1]] is not None:
+            chain.append(parent[chain[-1]])
+        return chain
+
+    c = next(f for f in up(i) if f in set(up(j)))
+
+    def to_c(f):
+        T = np.eye(4)
+        while f != c:
+            T = np.asarray(to_parent[f], dtype=float) @ T
+            f = parent[f]
+        return T
+    return np.linalg.inv(to_c(j)) @ to_c(i)
+
+
 @WRONG("frame_to_frame", "inverse by transposing")
 def frame_to_frame_transposed_inverse(parent, to_parent, i, j):
     import numpy as np
@@ -269,6 +371,16 @@ def frame_to_frame_transposed_inverse(parent, to_parent, i, j):
             f = parent[f]
         return T
     return to_root(j).T @ to_root(i)
+
+
+@WRONG("standard_to_tree", "the table as it is")
+def standard_to_tree_unchanged(table):
+    return [tuple(row) for row in table]
+
+
+@WRONG("standard_to_tree", "offset negated")
+def standard_to_tree_offset_negated(table):
+    return [(0.0, 0.0, 0.0, 0.0)] + [(d, -theta, a, alpha) for d, theta, a, alpha in table]
 
 
 @WRONG("standard_to_tree", "q in the same row")

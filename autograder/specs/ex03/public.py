@@ -13,7 +13,7 @@ import numpy as np
 
 from kinelib.dh import PUMA560_STANDARD_DH, UR5_STANDARD_DH
 
-from ..base import Outcome, Value, compare_pose, no_value_outcome, short
+from ..base import FromWrong, Outcome, Value, compare_pose, no_value_outcome, short
 
 # ----------------------------------------------------------------------------- the public cases
 
@@ -30,7 +30,7 @@ def _public_frame_cases():
     parent = {"base": None, "a": "base", "b": "base", "c": "a", "d": "c"}
     to_parent = {"a": translate(1, 0, 0) @ rot_z(0.7), "b": translate(0, 2, 0) @ rot_z(np.pi / 2),
                  "c": rot_x(0.5) @ translate(0, 0, 3), "d": translate(0, 1, 0) @ rot_z(-0.4)}
-    return [(parent, to_parent, "c", "b"), (parent, to_parent, "d", "base")]
+    return [(parent, to_parent, "c", "b"), (parent, to_parent, "d", "base"), (parent, to_parent, "base", "d")]
 
 
 #: A small table with joint offsets (not a robot's): the published arms have none.
@@ -108,6 +108,57 @@ def tree_context(args) -> str:
     return f"tree (frame->parent): {tree[:200]}"
 
 
+# ----------------------------------------------------------------------------- detectors (``detect``)
+
+
+def inverse_of_expected(args, expected, got: Value) -> bool:
+    """The answer is the inverse of the expected transform (the map the other way)."""
+    if got.array is None or got.array.shape != (4, 4) or np.asarray(expected).shape != (4, 4):
+        return False
+    from kinelib import invert_transform
+    return bool(np.allclose(got.array, invert_transform(np.asarray(expected, dtype=float)), atol=1e-6, rtol=1e-6))
+
+
+def translation_in_bottom_row(args, expected, got: Value) -> bool:
+    """A 4x4 whose bottom row is not [0, 0, 0, 1]: a transposed rigid transform carries its translation there."""
+    if got.array is None or got.array.shape != (4, 4) or not np.all(np.isfinite(got.array)):
+        return False
+    return not np.allclose(got.array[3], [0, 0, 0, 1], atol=1e-9)
+
+
+def raises_where_i_is_root(args, expected, got: Value) -> bool:
+    """frame_to_frame with i the root (parent[i] is None) raised."""
+    parent, _, i, _ = args
+    return isinstance(parent, dict) and parent.get(i, "") is None and bool(got.error)
+
+
+def table_unchanged(args, expected, got: Value) -> bool:
+    """standard_to_tree returned the standard table itself, n rows."""
+    table = np.asarray(args[0], dtype=float)
+    return got.array is not None and got.array.shape == table.shape and bool(np.allclose(got.array, table))
+
+
+def either_path(wrong):
+    """A frame_to_frame wrong version's detect: its value going up to the root, or to the lowest common
+    ancestor (``lca=True``), is the answer (the two differ for the wrong products)."""
+    from ..base import Raised, same_allclose
+
+    def detect(args, expected, got: Value) -> bool:
+        for extra in ({}, {"lca": True}):
+            try:
+                value = wrong(*args, **extra)
+            except TypeError:
+                if extra:
+                    continue      # the student edition's recorded wrong versions take no keyword
+                value = Raised("TypeError")
+            except Exception as exc:  # noqa: BLE001 - a wrong version raises like the student's
+                value = Raised(type(exc).__name__)
+            if same_allclose(value, got):
+                return True
+        return False
+    return detect
+
+
 # ----------------------------------------------------------------------------- the hints, in the order they are tried
 
 _ORDER = ("the multiplication order is reversed: with column vectors the transform applied first "
@@ -122,6 +173,13 @@ HINTS = {
          "axis, r along the new x axis"),
         ("transposed rotations (slides' form)", "your rotations are the transposes of the active ones (the slides' form)"),
         ("degrees", "you used degrees: θ and α are radians"),
+        ("the inverse (parent into joint)", "this is the inverse, the map from the parent's coordinates into the "
+         "joint's frame (cozmo-tools' parent_link_to_this_joint); the task's matrix takes the joint's frame into "
+         "the parent's: RotZ(θ)·TransZ(d)·TransX(r)·RotX(α)", inverse_of_expected),
+        ("RotX(α) before the translations", _ORDER + ": RotX(α) is the last factor, after TransZ(d)·TransX(r) "
+         "(it turns about the *new* x axis, at the new origin)"),
+        ("α turned the other way", "RotX(α) turns by +α: the sign of α is flipped"),
+        ("d and θ swapped", "the arguments are (d, theta, r, alpha), in that order: d first"),
     ],
     "chain_fk": [
         ("q never applied", "the joint variable q is never applied: each joint "
@@ -131,22 +189,29 @@ HINTS = {
          "the joint turns its own link frame, after RotX(α)"),
         ("chain multiplied backwards", _ORDER + ": the base's factor comes first "
          "(leftmost), the tip's last"),
+        ("last joint's q left out", "every row's joint turns, the last one too: T = Π dh_matrix(*row)·RotZ(q[i]) "
+         "over all the rows"),
     ],
     "frame_to_frame": [
         ("j into i", "this maps frame j into i, the inverse of what was asked: "
          "frame_to_frame(..., i, j) takes coordinates in frame i into frame j"),
         ("multiplication order reversed", _ORDER + ": the answer is T_cj·T_ic (the slide writes T_ic·T_cj, the "
          "steps in the order they are taken; cozmo-tools computes base_to_joint(j)·"
-         "joint_to_base(i))"),
+         "joint_to_base(i))", FromWrong(either_path)),
         ("chain to the ancestor multiplied backwards", "going up from a frame, each parent's to_parent matrix "
-         "multiplies on the left: T_ic = to_parent[p]·...·to_parent[i]"),
+         "multiplies on the left: T_ic = to_parent[p]·...·to_parent[i]", FromWrong(either_path)),
         ("inverse by transposing", "transposing the whole matrix does not invert "
-         "the translation (T_cj = T_jc⁻¹, not T_jcᵀ)"),
+         "the translation (T_cj = T_jc⁻¹, not T_jcᵀ)", translation_in_bottom_row),
+        ("the root as i", "i may be the root (parent[i] is None): then the common ancestor is i itself and "
+         "T_ic is the identity", raises_where_i_is_root),
         ("j assumed above i", "this only goes up from i until it meets j, so it works "
          "only when j is an ancestor of i: go up from both frames to their lowest common "
          "ancestor c and combine T_jc⁻¹·T_ic"),
     ],
     "standard_to_tree": [
+        ("the table as it is", "these are the standard rows themselves: chain_fk turns q_i *after* its row, about "
+         "the new z, so each standard row moves down one place behind a first row (0, 0, 0, 0): n + 1 rows",
+         table_unchanged),
         ("q in the same row", "you kept each q in its own row: in a standard row q_i is added to θ_i and "
          "turns about the OLD z, before TransZ(d_i)·TransX(a_i)·RotX(α_i), while chain_fk "
          "turns q_i after its row, about the new z; so each standard row moves down one "
@@ -155,6 +220,7 @@ HINTS = {
          "fixed tip row, after the last joint (n + 1 rows in all)"),
         ("offsets lost", "the θ of a standard row is that joint's offset (θ_i + q_i): keep it in the row, "
          "do not set it to 0"),
+        ("offset negated", "θ_i + q_i: the offset keeps its sign in the row"),
         ("offset left in the old row", "each θ moves down with its row: θ_i is added to q_i, so it must come after "
          "RotZ(q_i), in the same row as d_i, a_i and α_i"),
     ],
