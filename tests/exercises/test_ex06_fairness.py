@@ -364,3 +364,73 @@ def test_kinelibs_look_at_puts_the_facing_pair_first_alone_and_in_a_batch():
         assert angles_close([one.q["NECK:pan"], one.q["NECK:tilt"]], facing)
         assert angles_close([batch.q["NECK:pan"][k], batch.q["NECK:tilt"][k]], facing)
     assert both >= 5
+
+
+# ----------------------------------------------------------------------------- float32 and the range boundaries
+
+
+def _f32(x):
+    return wire.read_value(json.loads(json.dumps(wire.encode_value(x))))
+
+
+def test_a_float32_arm_answer_exactly_at_a_joint_limit_passes():
+    # the wrist's upper limit 135° rounds *up* in float32 (and the shoulder's −57° down): an honest
+    # float32 answer at the limit is a hair outside it, inside the judge's 1e-6
+    lo_sh, _ = public.ARM_LIMITS[1]
+    _, hi_wr = public.ARM_LIMITS[3]
+    assert float(np.float32(hi_wr)) > hi_wr and float(np.float32(lo_sh)) < lo_sh
+    for q in ([0.2, 0.4, -0.9, hi_wr], [-0.3, lo_sh, 1.2, 0.3]):
+        args = answers._arm_target(q)
+        expected = answers.expected_arm(*args)
+        assert any(angles_close(sol, q) for sol in expected), (q, expected)
+        got = [tuple(np.float32(v) for v in sol) for sol in expected]
+        assert public.judge_arm(args, expected, _f32(got)).ok
+    far = [tuple(float(v) + (0.01 if k == 3 else 0.0) for k, v in enumerate(sol)) for sol in expected]
+    assert not public.judge_arm(args, expected, _f32(far)).ok
+
+
+def test_a_float32_look_at_one_ulp_past_150_degrees_passes_and_a_real_overshoot_does_not():
+    lim = public.NECK_LIMITS[1]
+    az = lim                                           # a point whose facing pan is exactly 150°
+    point = (public.PAN_X + 1000 * math.cos(az), 1000 * math.sin(az), public.TILT_Z + 300.0)
+    expected = answers.expected_calliope_look_at(*point)
+    assert math.isclose(expected[0], lim, abs_tol=1e-12)
+    pan32 = np.nextafter(np.float32(lim), np.float32(4))          # float32 atan2 is good to one ulp
+    assert float(pan32) > lim
+    assert public.judge_calliope_look_at(point, expected, _f32((pan32, np.float32(expected[1])))).ok
+    out = public.judge_calliope_look_at(point, expected, _f32((lim + 1e-4, expected[1])))
+    assert not out.ok
+
+
+def test_minus_pi_for_the_turn_straight_behind_passes():
+    # (−π, π] meets atan2(−0.0, x < 0) = −π: the text allows it (angles compared modulo 2π)
+    args = (-60.0, 0.0, 0.0)
+    expected = answers.expected_turn_and_drive(*args)
+    assert expected[0] == math.pi and math.atan2(-0.0, -41.0) == -math.pi
+    for turn in (-math.pi, np.float32(-math.pi), np.float32(math.pi)):
+        assert public.judge_turn_and_drive(args, expected, _f32((turn, expected[1]))).ok
+    r = grade("turn_and_drive", lambda x, y, s: (math.atan2(-0.0 * y - 0.0, x + 19.0),
+                                                 math.hypot(x + 19.0, y) - 19.0 - (-39.0 + 66.0 * math.cos(s)))
+              if y == 0 else SOLUTION["turn_and_drive"](x, y, s))
+    assert r.score == r.max_score, r.output
+
+
+def test_the_stretched_boundary_refused_is_named_as_the_missing_clip():
+    args = public.PUBLIC["calliope_arm_ik"][3]
+    expected = answers.expected_arm(*args)
+    assert len(expected) == 2 and angles_close(expected[0], expected[1])
+    assert answers._arm_plane(*args)[3] > 1                    # c2 past 1 by round-off
+    g = SPEC.function("calliope_arm_ik")
+    names = [m.name for m in g.mistakes if m.detect is not None and m.detect(args, expected, _f32([]))]
+    assert names == ["no clip of c2 at the boundary"], names
+    assert public.judge_arm(args, expected, _f32([])).ok is False
+
+
+@pytest.mark.parametrize("name", ["lift_angle_for_z", "head_angle_to_look_at"])
+def test_float32_at_the_cozmo_limits_passes(name):
+    g = SPEC.function(name)
+    cases = ([(8.0,), (68.0,), (500.0,), (-500.0,)] if name == "lift_angle_for_z"
+             else [(60.0, 200.0), (60.0, -200.0), (-109.93, 38.753)])
+    for args in cases:
+        expected = g.expected_value(args)
+        assert g.compare(args, expected, _f32(np.float32(expected))).ok, args

@@ -167,3 +167,72 @@ def test_the_brief_s_mistakes_are_all_known():
     names = {m.name for g in SPEC.functions for m in g.mistakes}
     for needed in ("(x, y, z, w) order", "RPY order reversed", "angle not wrapped", "R·R_goalᵀ"):
         assert needed in names
+
+
+# ----------------------------------------------------------------------------- float32 and round-off at the boundaries
+
+
+def test_float32_pi_and_half_pi_pass_and_a_real_overshoot_does_not():
+    # float32 π is 3.14159274 (8.7e-8 above π), float32 π/2 is 4.4e-8 above π/2: honest answers
+    half = np.diag([-1.0, 1.0, -1.0])
+    w32 = np.array([0, np.pi, 0], dtype=np.float32)
+    assert float(np.linalg.norm(w32)) > math.pi
+    assert public.judge_rotation_vector((half,), None, value(w32)).ok
+    assert public.judge_orientation_error((half @ answers._rx(0.3), answers._rx(0.3)), None, value(w32)).ok
+    locked = answers._gimbal_lock(0.5, 1.0, 0.0)
+    assert public.judge_rpy((locked,), None, value(np.array([0.5, math.pi / 2, 0.0], dtype=np.float32))).ok
+    # past π by a millidegree-sized 1e-3 rad is a turn the other way, not round-off
+    out = public.judge_rotation_vector((half,), None, value([0, math.pi + 1e-3, 0]))
+    assert not out.ok and "wrap" in out.detail
+    assert not public.judge_rpy((locked,), None, value([0.5, math.pi / 2 + 1e-3, 0.0])).ok
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_no_mistake_is_named_where_its_own_answer_is_right(seed):
+    # a wrong version can give a right answer on some case (±ω at 180°, equal ends, float32 neighbours):
+    # there it must never be the named explanation, whatever it matches
+    for g in SPEC.functions:
+        for args in SPEC.cases(seed)[g.name]:
+            expected = g.expected_value(args)
+            for m in g.mistakes:
+                try:
+                    wrong = np.asarray(m.wrong(*args), dtype=float)
+                except Exception:  # noqa: BLE001 - a wrong version that raises is no right answer
+                    continue
+                got = value(wrong)
+                if g.compare(args, expected, got).ok:
+                    assert not m.detect(args, expected, got), (g.name, m.name, args)
+                    g32 = value(wrong.astype(np.float32))
+                    assert not m.detect(args, expected, g32), (g.name, m.name, "float32", args)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_round_off_identities_are_past_one_in_any_order_of_summation(seed):
+    # the cases an unclipped acos fails on: a trace above 3 (so (trace − 1)/2 > 1, both steps exact
+    # there) or q0·q1 above 1, however the sum is taken
+    cases = SPEC.cases(seed)
+
+    def above(terms, bound):
+        return min(sum(terms), sum(terms[::-1]), float(np.sum(terms))) > bound
+
+    rot = [np.diag(np.asarray(R)).tolist() for (R,) in cases["rotation_vector_from_matrix"]]
+    assert sum(above(d, 3) for d in rot) >= 3                          # one public, two hidden
+    err = [np.diag(np.asarray(G) @ np.asarray(R).T).tolist() for G, R in cases["orientation_error"]]
+    assert sum(above(d, 3) for d in err) >= 3
+    dots = [(np.asarray(q0) * np.asarray(q1)).tolist() for q0, q1, _ in cases["quaternion_slerp"]]
+    assert sum(above(p, 1) or above([-x for x in p], 1) for p in dots) >= 3
+    locked = [np.asarray(R) for (R,) in cases["rpy_from_matrix"] if abs(np.asarray(R)[2, 0]) > 1]
+    assert len(locked) >= 3
+
+
+def test_the_gimbal_lock_rule_the_text_states():
+    from kinelib.orientation import matrix_from_rpy
+
+    for sign in (1.0, -1.0):
+        R = matrix_from_rpy(0.7, sign * math.pi / 2, 0.2)
+        right = math.atan2(-R[1, 2], R[1, 1])
+        assert np.allclose(matrix_from_rpy(right, sign * math.pi / 2, 0.0), R)
+        wrong = math.atan2(R[0, 1], R[1, 1])
+        assert np.allclose(matrix_from_rpy(wrong, sign * math.pi / 2, 0.0), R) == (sign > 0)
+    assert math.isclose(math.atan2(matrix_from_rpy(0.7, -math.pi / 2, 0.2)[0, 1],
+                                   matrix_from_rpy(0.7, -math.pi / 2, 0.2)[1, 1]), -(0.7 + 0.2))

@@ -190,7 +190,8 @@ def judge_calliope_look_at(args, expected, got: Value) -> Outcome:
     if not (lo - LIMIT_TOL <= pan <= hi + LIMIT_TOL and lo - LIMIT_TOL <= tilt <= hi + LIMIT_TOL):
         return Outcome(False, f"(pan, tilt) = {short(arr)} is outside the neck's limits ±150°"
                               f"{_degrees_note(arr, expected)}")
-    T = _calliope().transform("CameraFrame", "BaseFrame", {"NECK:pan": pan, "NECK:tilt": tilt})
+    # the limits are checked above, with LIMIT_TOL: kinelib's own check (exact) would refuse float32's ulp past them
+    T = _calliope().transform("CameraFrame", "BaseFrame", {"NECK:pan": pan, "NECK:tilt": tilt}, limits="ignore")
     R, t = T[:3, :3], T[:3, 3]
     p = R.T @ (np.asarray(args, dtype=float) - t)        # the target in the camera frame
     off = float(math.hypot(p[0], p[1]))
