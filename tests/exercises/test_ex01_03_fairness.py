@@ -336,7 +336,9 @@ def test_ex02_an_answer_in_other_symbols_is_told_so_and_not_sent_to_sympy_cos():
         return sp.Matrix([[sp.cos(t), -sp.sin(t), 0, a - a * sp.cos(t) + b * sp.sin(t)],
                           [sp.sin(t), sp.cos(t), 0, b - a * sp.sin(t) - b * sp.cos(t)], [0, 0, 1, 0], [0, 0, 0, 1]])
     r = grade("ex02", {"rotate_about_sym": globals_})["rotate_about_sym"]
-    assert r.passed == 1 and r.total == 2
+    # the first public case is in the notebook's own names; the second public one and the hidden ones are not
+    assert r.passed == 1 and r.public_passed == 1 and r.public == 2 and r.total == 5
+    assert r.mistake == "other symbols than the arguments"
     assert "still contains the symbol" in r.output and FLOAT_ON_SYMBOL not in r.output
 
 

@@ -126,7 +126,11 @@ def test_angle_cases_reach_both_joint_limits(seed):
 def test_bounding_box_hidden_cases_use_every_frame_and_the_footprint(seed):
     hidden = SPEC.cases(seed)["bounding_box"][len(ex04_public.BOX_PUBLIC):]
     assert {f for parts, _, _ in hidden for f in parts} == set(ex04_public.FRAMES)
-    assert any(parts.get("cor") == ex04_public.FOOTPRINT_CORNERS for parts, _, _ in hidden)
+    assert any(np.array_equal(np.asarray(parts.get("cor", []), dtype=float), ex04_public.FOOTPRINT_CORNERS)
+               for parts, _, _ in hidden)
+    # both layouts the statement allows: lists of triples and (N, 3) arrays
+    kinds = {type(p) for parts, _, _ in hidden for p in parts.values()}
+    assert kinds == {list, np.ndarray}, kinds
 
 
 def test_public_bounding_box_cases_use_every_frame():
@@ -135,10 +139,18 @@ def test_public_bounding_box_cases_use_every_frame():
 
 @pytest.mark.parametrize("seed", SEEDS)
 def test_no_case_twice_and_no_two_cases_expect_the_same(seed):
-    """So a case is never listed twice, and an answer that ignores its input passes at most one case."""
+    """So a case is never listed twice, and an answer that ignores its input passes at most one case.
+
+    The one exception: lift_angle's ends, 32 and 92 mm, are public (as floats) and hidden (as the statement's
+    ints), since the rule "both ends included" needs two hidden cases and has no other heights; an answer
+    that ignores its input still gets no credit (``scoring.ignores_input``).
+    """
     for g in SPEC.functions:
         cases = SPEC.cases(seed)[g.name]
         assert len({repr(c) for c in cases}) == len(cases), g.name
+        if g.name == "lift_angle":
+            assert [c for c in cases if c in ((32,), (92,))] == [(32.0,), (92.0,), (32,), (92,)]
+            cases = [c for c in cases if not (isinstance(c[0], int) and c[0] in (32, 92))]
         values = [g.expected_value(c) for c in cases]
         numbers = [np.asarray(v, dtype=float) for v in values if not isinstance(v, Raised)]
         for i, a in enumerate(numbers):

@@ -84,18 +84,20 @@ def test_ex02_mistake_named_in_process(name, k):
     r = grade_symbolic(g, inspect.unwrap(g.mistakes[k].wrong))   # the sympy function, not its numbers
     assert r.mistake == g.mistakes[k].name, r.output
     assert g.mistakes[k].hint in r.output
-    # an answer in the notebook's own symbols passes the public case (its symbols' names), no other
-    assert r.score == 0 or (r.passed == len(g.public) and r.score < r.max_score)
+    # an answer in the notebook's own symbols passes the first public case (its symbols' names), no other
+    assert r.score == 0 or (r.passed == 1 and r.public_passed == 1 and r.score < r.max_score)
 
 
 def test_ex02_answer_in_global_symbols_fails_the_hidden_case(ex02_solution):
-    """An answer that ignores its arguments and uses the notebook's symbols passes only the public case."""
+    """An answer that ignores its arguments and uses the notebook's symbols passes only the first public case
+    (the notebook's names): the second public case, in other symbols, shows it to the self-check."""
     import sympy as sp
 
     theta, px, py = sp.symbols("theta p_x p_y", real=True)
     g = EX02.function("rotate_about_sym")
     r = grade_symbolic(g, lambda a, b, c: ex02_solution["rotate_about_sym"](px, py, theta))
-    assert r.passed == 1 and r.total == 2
+    assert r.passed == 1 and r.public_passed == 1 and r.public == 2 and r.total == 5
+    assert r.mistake == "other symbols than the arguments"
 
 
 def test_ex02_numbers_instead_of_symbols_fail():

@@ -19,7 +19,8 @@ MISTAKES = join_mistakes(public.HINTS, answers.WRONG)
 SPEC = Spec(
     exercise="ex01",
     title="Homogeneous coordinates",
-    version="8",
+    version="9",
+    n_hidden=12,   # to_cartesian: 8 draws, two tiny non-zero w and a second direction
     functions=[
         Graded(name="translate", points=1, compare_with="kinelib.translate",
                generate=answers.offsets, public=public.PUBLIC["translate"], compare=compare_pose,

@@ -42,6 +42,10 @@ def homogeneous_cases(rng, n=8):
         v = np.append(rng.uniform(-50, 50, 3), w)
         cases.append((v.reshape(4, 1) if k % 3 == 2 else [float(x) for x in v] if k % 3 == 1 else v,))
     cases[-1] = (np.append(rng.uniform(-5, 5, 3), 0.0),)  # a direction: must raise ValueError
+    # points with a tiny non-zero w (finite answers: only w == 0 raises), and a second direction, as a list
+    for w in (1e-9, -3e-8):
+        cases.append((np.append(rng.uniform(-5, 5, 3) * abs(w), w),))
+    cases.append(([float(x) for x in rng.uniform(-5, 5, 3)] + [0.0],))
     return cases
 
 
@@ -56,6 +60,7 @@ def pose_cases(rng, n=8):
     R = np.eye(4)
     R[:3, :3] = random_rotation(rng)
     cases[3] = (R,)
+    cases.append((random_pose(rng).tolist(),))     # a second nested list
     return cases
 
 
@@ -68,6 +73,97 @@ def translate_bottom_row(dx, dy, dz):
     T = np.eye(4)
     T[3, :3] = [dx, dy, dz]
     return T
+
+
+@WRONG("translate", "translation negated")
+def translate_negated(dx, dy, dz):
+    import numpy as np
+    T = np.eye(4)
+    T[:3, 3] = [-dx, -dy, -dz]
+    return T
+
+
+@WRONG("rot_x", "rotation about the wrong axis")
+def rot_x_about_z(theta):
+    import numpy as np
+    c, s = np.cos(theta), np.sin(theta)
+    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+
+
+@WRONG("rot_x", "3x3 instead of 4x4")
+def rot_x_3x3(theta):
+    import numpy as np
+    c, s = np.cos(theta), np.sin(theta)
+    return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+
+
+@WRONG("rot_y", "3x3 instead of 4x4")
+def rot_y_3x3(theta):
+    import numpy as np
+    c, s = np.cos(theta), np.sin(theta)
+    return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+
+
+@WRONG("rot_z", "cos and sin swapped")
+def rot_z_cos_sin_swapped(theta):
+    import numpy as np
+    s, c = np.cos(theta), np.sin(theta)
+    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+
+
+@WRONG("rotate_about", "only one translation")
+def rotate_about_no_way_back(p, theta):
+    import numpy as np
+    c, s = np.cos(theta), np.sin(theta)
+    R = np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+    Tinv = np.eye(4)
+    Tinv[:3, 3] = -np.asarray(p, dtype=float)
+    return R @ Tinv
+
+
+@WRONG("to_cartesian", "wrong exception type")
+def to_cartesian_zero_division(v):
+    import numpy as np
+    x, y, z, w = (float(a) for a in np.asarray(v, dtype=float).reshape(4))
+    return np.array([x / w, y / w, z / w])      # ZeroDivisionError at w == 0
+
+
+@WRONG("to_cartesian", "raises for a small non-zero w")
+def to_cartesian_tolerance(v):
+    import numpy as np
+    v = np.asarray(v, dtype=float).reshape(4)
+    if abs(v[3]) < 1e-6:
+        raise ValueError("w is (nearly) zero")
+    return v[:3] / v[3]
+
+
+@WRONG("to_cartesian", "divided by |w|")
+def to_cartesian_abs_w(v):
+    import numpy as np
+    v = np.asarray(v, dtype=float).reshape(4)
+    if v[3] == 0:
+        raise ValueError("w == 0")
+    return v[:3] / abs(v[3])
+
+
+@WRONG("invert_transform", "translation sign")
+def invert_no_minus(T):
+    import numpy as np
+    T = np.asarray(T, dtype=float)
+    out = np.eye(4)
+    out[:3, :3] = T[:3, :3].T
+    out[:3, 3] = T[:3, :3].T @ T[:3, 3]
+    return out
+
+
+@WRONG("invert_transform", "rotation not transposed")
+def invert_keeps_rotation(T):
+    import numpy as np
+    T = np.asarray(T, dtype=float)
+    out = np.eye(4)
+    out[:3, :3] = T[:3, :3]
+    out[:3, 3] = -T[:3, :3].T @ T[:3, 3]
+    return out
 
 
 @WRONG("rot_x", "transposed rotation")

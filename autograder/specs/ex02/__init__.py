@@ -37,7 +37,7 @@ MISTAKES = join_mistakes(public.HINTS, answers.WRONG, detect=public.matches_numb
 SPEC = Spec(
     exercise="ex02",
     title="Symbolic transforms with sympy",
-    version="6",
+    version="7",
     functions=[
         Graded(name="rotate_about_sym", points=2, compare_with="kinelib.rotate_about",
                expected=answers.expected_rotate_about_sym, generate=answers.hidden_rotate_about_sym,

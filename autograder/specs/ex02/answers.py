@@ -25,10 +25,18 @@ WRONG = WrongVersions(points_at=public.POINTS_AT)
 # ----------------------------------------------------------------------------- the hidden cases
 
 
+N_HIDDEN = 3
+
+
 def _hidden(*names):
-    """The generator of a function's hidden case: its symbols renamed ``name_NNN``, NNN drawn from the seed."""
+    """The generator of a function's hidden cases: N_HIDDEN sets of its symbols renamed ``name_NNN``, NNN drawn
+    from the seed (the first set as before; each set is evaluated at its own points, so every rule the points
+    show is shown by every hidden case)."""
     def generate(rng):
-        return public.symbols_case(*(f"{n}_{int(rng.integers(100, 1000))}" for n in names))
+        cases = []
+        for _ in range(N_HIDDEN):
+            cases += public.symbols_case(*(f"{n}_{int(rng.integers(100, 1000))}" for n in names))
+        return cases
     return generate
 
 
@@ -280,16 +288,6 @@ def fk_2link_sym_homogeneous(theta0, theta1, L1, L2):
     return Rz(theta0) * Tx(L1) * Rz(theta1) * Tx(L2) * sp.Matrix([0, 0, 0, 1])
 
 
-@WRONG("rotation_center_sym", "transposed rotation (slides' form)")
-def rotation_center_slides(dx, dy, theta):
-    import sympy as sp
-    cx, cy = sp.symbols("c_x c_y", real=True)
-    M = sp.Matrix([[sp.cos(theta), sp.sin(theta), dx], [-sp.sin(theta), sp.cos(theta), dy], [0, 0, 1]])
-    moved = M * sp.Matrix([cx, cy, 1])
-    sol = sp.solve([moved[0] - cx, moved[1] - cy], [cx, cy], dict=True)[0]
-    return sp.Matrix([sol[cx], sol[cy]])
-
-
 @WRONG("rotation_center_sym", "multiplication order reversed")
 def rotation_center_order(dx, dy, theta):
     import sympy as sp
@@ -305,3 +303,118 @@ def rotation_center_order(dx, dy, theta):
 def rotation_center_half(dx, dy, theta):
     import sympy as sp
     return sp.Matrix([dx / 2, dy / 2])
+
+
+@WRONG("rotate_about_sym", "px and py swapped")
+def rotate_about_swapped(px, py, theta):
+    import sympy as sp
+    T = lambda x, y: sp.Matrix([[1, 0, 0, x], [0, 1, 0, y], [0, 0, 1, 0], [0, 0, 0, 1]])  # noqa: E731
+    R = sp.Matrix([[sp.cos(theta), -sp.sin(theta), 0, 0], [sp.sin(theta), sp.cos(theta), 0, 0], [0, 0, 1, 0],
+                   [0, 0, 0, 1]])
+    return T(py, px) * R * T(-py, -px)
+
+
+def _rz(t, sign=1):
+    import sympy as sp
+    return sp.Matrix([[sp.cos(t), -sign * sp.sin(t), 0, 0], [sign * sp.sin(t), sp.cos(t), 0, 0], [0, 0, 1, 0],
+                      [0, 0, 0, 1]])
+
+
+def _rx(t, sign=1):
+    import sympy as sp
+    return sp.Matrix([[1, 0, 0, 0], [0, sp.cos(t), -sign * sp.sin(t), 0], [0, sign * sp.sin(t), sp.cos(t), 0],
+                      [0, 0, 0, 1]])
+
+
+def _tr(x, y, z):
+    import sympy as sp
+    return sp.Matrix([[1, 0, 0, x], [0, 1, 0, y], [0, 0, 1, z], [0, 0, 0, 1]])
+
+
+@WRONG("dh_sym", "transposed RotZ (slides' form)")
+def dh_sym_slides_rot_z(d, theta, r, alpha):
+    return _rz(theta, -1) * _tr(0, 0, d) * _tr(r, 0, 0) * _rx(alpha)
+
+
+@WRONG("dh_sym", "transposed RotX")
+def dh_sym_transposed_rot_x(d, theta, r, alpha):
+    return _rz(theta) * _tr(0, 0, d) * _tr(r, 0, 0) * _rx(alpha, -1)
+
+
+@WRONG("dh_sym", "θ and α swapped")
+def dh_sym_angles_swapped(d, theta, r, alpha):
+    return _rz(alpha) * _tr(0, 0, d) * _tr(r, 0, 0) * _rx(theta)
+
+
+@WRONG("dh_sym", "other symbols than the arguments")
+def dh_sym_globals(d, theta, r, alpha):
+    import sympy as sp
+    d, theta, r, alpha = sp.symbols("d theta r alpha", real=True)   # the notebook's symbols, not the arguments
+    return _rz(theta) * _tr(0, 0, d) * _tr(r, 0, 0) * _rx(alpha)
+
+
+@WRONG("dh_inverse_sym", "factors not inverted")
+def dh_inverse_not_inverted(d, theta, r, alpha):
+    return _rx(alpha) * _tr(r, 0, 0) * _tr(0, 0, d) * _rz(theta)
+
+
+@WRONG("dh_inverse_sym", "rotations not inverted")
+def dh_inverse_rotations_kept(d, theta, r, alpha):
+    return _rx(alpha) * _tr(-r, 0, 0) * _tr(0, 0, -d) * _rz(theta)
+
+
+@WRONG("dh_inverse_sym", "other symbols than the arguments")
+def dh_inverse_globals(d, theta, r, alpha):
+    import sympy as sp
+    d, theta, r, alpha = sp.symbols("d theta r alpha", real=True)   # the notebook's symbols, not the arguments
+    return _rx(-alpha) * _tr(-r, 0, 0) * _tr(0, 0, -d) * _rz(-theta)
+
+
+@WRONG("fk_2link_sym", "translation before rotation")
+def fk_2link_sym_translation_first(theta0, theta1, L1, L2):
+    import sympy as sp
+    tip = _tr(L1, 0, 0) * _rz(theta0) * _tr(L2, 0, 0) * _rz(theta1) * sp.Matrix([0, 0, 0, 1])
+    return sp.Matrix([tip[0], tip[1]])
+
+
+@WRONG("fk_2link_sym", "row instead of column")
+def fk_2link_sym_row(theta0, theta1, L1, L2):
+    import sympy as sp
+    return sp.Matrix([[L1 * sp.cos(theta0) + L2 * sp.cos(theta0 + theta1),
+                       L1 * sp.sin(theta0) + L2 * sp.sin(theta0 + theta1)]])
+
+
+@WRONG("rotation_center_sym", "cotangent sign")
+def rotation_center_cot_sign(dx, dy, theta):
+    import sympy as sp
+    k = sp.cot(theta / 2)
+    return sp.Matrix([(dx + dy * k) / 2, (dy - dx * k) / 2])
+
+
+@WRONG("rotation_center_sym", "factor 1/2 left out")
+def rotation_center_no_half(dx, dy, theta):
+    import sympy as sp
+    k = sp.cot(theta / 2)
+    return sp.Matrix([dx - dy * k, dy + dx * k])
+
+
+@WRONG("rotation_center_sym", "tan for cot")
+def rotation_center_tan(dx, dy, theta):
+    import sympy as sp
+    k = sp.tan(theta / 2)
+    return sp.Matrix([(dx - dy * k) / 2, (dy + dx * k) / 2])
+
+
+@WRONG("rotation_center_sym", "other symbols than the arguments")
+def rotation_center_globals(dx, dy, theta):
+    import sympy as sp
+    dx, dy, theta = sp.symbols("dx dy theta", real=True)   # the notebook's symbols, not the arguments
+    k = sp.cot(theta / 2)
+    return sp.Matrix([(dx - dy * k) / 2, (dy + dx * k) / 2])
+
+
+@WRONG("rotation_center_sym", "row instead of column")
+def rotation_center_row(dx, dy, theta):
+    import sympy as sp
+    k = sp.cot(theta / 2)
+    return sp.Matrix([[(dx - dy * k) / 2, (dy + dx * k) / 2]])

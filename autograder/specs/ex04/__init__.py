@@ -34,7 +34,8 @@ MISTAKES = join_mistakes(public.HINTS, answers.WRONG)
 SPEC = Spec(
     exercise="ex04",
     title="Forward kinematics for Cozmo",
-    version="3",
+    version="4",
+    n_hidden=11,   # lift_angle: 8 draws, the two ends as ints and a second height below the range
     functions=[
         Graded(name="lift_angle", points=1, compare_with="kinelib.robots.cozmo_lift_angle",
                expected=answers.expected_lift_angle, generate=answers.heights, public=public.PUBLIC["lift_angle"],

@@ -66,8 +66,10 @@ def expected_bounding_box(parts, shoulder, head):
 def heights(rng, n=8):
     """Inside, just below and above, far below (np.arcsin's NaN); the ends and far above are public."""
     inside = [(float(h),) for h in rng.uniform(33, 91, 5)]
+    # the ends again, as the statement's ints (32, 92: both included), and a second height below the range
+    # that math.asin accepts (an answer that checks only the upper end returns an angle there)
     return inside + [(float(rng.uniform(31.0, 31.9)),), (float(rng.uniform(92.1, 93.0)),),
-                     (float(rng.uniform(-60, -25)),)]
+                     (float(rng.uniform(-60, -25)),), (32,), (92,), (float(rng.uniform(0.0, 30.0)),)]
 
 
 def shoulders(rng, n=8):
@@ -97,6 +99,9 @@ def box_cases(rng, n=8):
         shoulder = SHOULDER_LIMITS[k % 2] if k < 2 else float(rng.uniform(*SHOULDER_LIMITS))
         head = HEAD_LIMITS[(k + 1) % 2] if k < 2 else float(rng.uniform(*HEAD_LIMITS))
         cases.append((parts, shoulder, head))
+    for k in (2, 5):   # (N, 3) arrays, as the statement allows (no new draws: the same points)
+        parts, shoulder, head = cases[k]
+        cases[k] = ({f: np.array(p, dtype=float) for f, p in parts.items()}, shoulder, head)
     return cases
 
 
@@ -201,6 +206,103 @@ def lift_angle_arcsin_nan(height):
     import numpy as np
     with np.errstate(invalid="ignore"):
         return float(np.arcsin((height - 45) / 66))
+
+
+@WRONG("lift_angle", "None instead of ValueError")
+def lift_angle_none(height):
+    import math
+    if not 32 <= height <= 92:
+        return None
+    return math.asin((height - 45) / 66)
+
+
+@WRONG("lift_angle", "wrong exception type")
+def lift_angle_assert(height):
+    import math
+    assert 32 <= height <= 92, "lift height out of range"
+    return math.asin((height - 45) / 66)
+
+
+@WRONG("lift_height", "45 and 66 swapped")
+def lift_height_swapped(angle):
+    import math
+    return 66 + 45 * math.sin(angle)
+
+
+@WRONG("lift_attach_in_cor", "shoulder's α sign")
+def lift_attach_alpha_sign(shoulder):
+    import math
+
+    import numpy as np
+
+    def dh(d, r, alpha):
+        ca, sa = math.cos(alpha), math.sin(alpha)
+        return np.array([[1, 0, 0, r], [0, ca, -sa, 0], [0, sa, ca, d], [0, 0, 0, 1.0]])
+
+    def rz(t):
+        c, s = math.cos(t), math.sin(t)
+        return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+
+    base_to_cor = dh(0.0, 19.0, 0.0)
+    return base_to_cor @ dh(21.0, -39.0, -math.pi / 2) @ rz(shoulder) @ dh(0.0, 66.0, 0.0) @ rz(-shoulder)
+
+
+@WRONG("camera_in_base", "camera in the head frame")
+def camera_in_head(head):
+    import numpy as np
+    F = _frames(0.0, 0.0)
+    return np.linalg.inv(F["head"]) @ F["camera"]
+
+
+@WRONG("camera_in_base", "RotZ(head) after the fixed frames")
+def camera_head_last(head):
+    import math
+
+    import numpy as np
+    F = _frames(0.0, 0.0)
+    c, s = math.cos(head), math.sin(head)
+    return F["camera"] @ np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+
+
+@WRONG("bounding_box", "corners swapped")
+def bounding_box_corners_swapped(parts, shoulder, head):
+    return _box(parts, _frames(shoulder, head))[::-1]
+
+
+@WRONG("bounding_box", "cor points not moved")
+def bounding_box_cor_unmoved(parts, shoulder, head):
+    import numpy as np
+    F = _frames(shoulder, head)
+    F["cor"] = np.eye(4)
+    return _box(parts, F)
+
+
+@WRONG("bounding_box", "lift_attach points left in cor")
+def bounding_box_lift_in_cor(parts, shoulder, head):
+    import numpy as np
+    F = _frames(shoulder, head)
+    F["lift_attach"] = np.linalg.inv(F["cor"]) @ F["lift_attach"]
+    return _box(parts, F)
+
+
+@WRONG("bounding_box", "head points moved as camera points")
+def bounding_box_head_as_camera(parts, shoulder, head):
+    F = _frames(shoulder, head)
+    F["head"] = F["camera"]
+    return _box(parts, F)
+
+
+@WRONG("bounding_box", "only the last part counted")
+def bounding_box_last_part(parts, shoulder, head):
+    last = list(parts)[-1]
+    return _box({last: parts[last]}, _frames(shoulder, head))
+
+
+@WRONG("bounding_box", "list of triples not accepted")
+def bounding_box_arrays_only(parts, shoulder, head):
+    for p in parts.values():
+        p.shape            # a list of triples has no shape: AttributeError
+    return _box(parts, _frames(shoulder, head))
 
 
 @WRONG("lift_height", "degrees")

@@ -36,6 +36,8 @@ BOX_PUBLIC = [
     # the lift's plate and the camera, head down
     ({"lift_attach": [[5.0, 25.0, -12.0], [20.0, -5.0, 10.0]], "camera": [[0.0, 0.0, 30.0], [8.0, -6.0, 0.0]],
       "base": [[0.0, 0.0, 0.0]]}, 0.7, -0.35),
+    # the statement allows (N, 3) arrays too: the head and the footprint as arrays
+    ({"head": np.array([[22.0, 20.0, -20.0], [-12.0, -20.0, 20.0]]), "cor": np.array(FOOTPRINT_CORNERS)}, 0.1, 0.7),
 ]
 
 PUBLIC = {
@@ -47,6 +49,21 @@ PUBLIC = {
 }
 
 # ----------------------------------------------------------------------------- detectors
+
+
+def _none_instead_of_error(args, expected, got):
+    """``detect``: None returned where the statement says ValueError."""
+    return isinstance(expected, Raised) and got.is_none
+
+
+def _number_or_nan_instead_of_error(args, expected, got):
+    """``detect``: numbers (NaN among them, np.arcsin's beyond |h − 45| > 66) where the statement says ValueError."""
+    return isinstance(expected, Raised) and not got.error and got.array is not None
+
+
+def _other_exception(args, expected, got):
+    """``detect``: an exception other than the ValueError the statement asks for (an assert's AssertionError)."""
+    return isinstance(expected, Raised) and bool(got.error) and expected.name not in got.error
 
 
 def _value_instead_of_error(args, expected, got):
@@ -79,14 +96,19 @@ HINTS = {
         ("no range check", "heights outside 32 .. 92 mm must raise ValueError (not a "
          "clamped angle): check the range before the asin; math.asin raises by itself "
          "only beyond |h − 45| > 66", _value_instead_of_error),
+        ("None instead of ValueError", "outside 32 .. 92 mm raise ValueError, do not return None: None is "
+         "not an angle, and the caller's arithmetic fails far from the cause", _none_instead_of_error),
         ("NaN from arcsin", "np.arcsin returned NaN (it does when |h − 45| > 66): check "
-         "the range 32 .. 92 mm before the asin and raise ValueError outside it", returns_instead_of_raising),
+         "the range 32 .. 92 mm before the asin and raise ValueError outside it", _number_or_nan_instead_of_error),
+        ("wrong exception type", "outside 32 .. 92 mm raise ValueError (`raise ValueError(...)`), not the "
+         "AssertionError of an assert (asserts are also switched off by python -O)", _other_exception),
     ],
     "lift_height": [
         ("degrees", _DEGREES),
         ("cos instead of sin", "the lift is horizontal at q = 0, so the height "
          "grows with sin(q): h = 45 + 66·sin(q)"),
         ("pivot height forgotten", "add the pivot height: h = 45 + 66·sin(q)"),
+        ("45 and 66 swapped", "45 mm is the pivot height and 66 mm the arm's length: h = 45 + 66·sin(q)"),
         ("pivot at 21 mm", "the SDK's heights are measured with its pivot height, "
          "45 mm: h = 45 + 66·sin(q). 21 mm is the z of cozmo-tools' shoulder frame, "
          "another number (robots.md: the sources differ by 24 mm)"),
@@ -116,6 +138,8 @@ HINTS = {
         ("shoulder angle never applied", "the answer does not depend on the shoulder "
          "angle: the shoulder joint turns its link frame by RotZ(shoulder) after its DH "
          "matrix (and lift_attach by RotZ(−shoulder) after its own)"),
+        ("shoulder's α sign", "the shoulder's α is +π/2 (the table): dh_matrix(21, 0, −39, π/2); with −π/2 "
+         "the lift swings down when the shoulder turns up"),
     ],
     "camera_in_base": [
         ("base into camera", "this maps base coordinates into the camera frame, "
@@ -142,6 +166,10 @@ HINTS = {
          "new x) and camera's d = 15 (along camera_dummy's z), not 15 and 7.5"),
         ("head offset sign", "the head joint is 10 mm *behind* the base origin: its r "
          "is −10 (and its d 35)"),
+        ("camera in the head frame", "this is the camera in the head frame: the chain starts at base, with "
+         "head_to_base = dh_matrix(35, 0, −10, π/2) @ rot_z(head) on the left of the two fixed frames"),
+        ("RotZ(head) after the fixed frames", "the head joint turns the head's link frame: rot_z(head) comes "
+         "right after the head's dh_matrix, before camera_dummy's and camera's matrices, not at the end"),
     ],
     "bounding_box": [
         ("points not transformed", "each part's points are in its own frame: map "
@@ -160,5 +188,16 @@ HINTS = {
          "the shoulder's x and turned by −shoulder: use lift_attach's own matrix"),
         ("box transposed", "return a 2x3 array: the first row is the minimum corner "
          "(xmin, ymin, zmin), the second the maximum corner"),
+        ("corners swapped", "the minimum corner comes first: [[xmin, ymin, zmin], [xmax, ymax, zmax]]"),
+        ("cor points not moved", "points in cor are not base points: cor is 19 mm behind the base origin, "
+         "move them by dh_matrix(0, 0, −19, 0)"),
+        ("lift_attach points left in cor", "lift_attach_in_cor maps lift_attach into cor, not into base: "
+         "multiply by cor's matrix into base, dh_matrix(0, 0, −19, 0), on its left"),
+        ("head points moved as camera points", "points in the head frame need only the head's matrix, "
+         "dh_matrix(35, 0, −10, π/2) @ rot_z(head), not camera_in_base(head)"),
+        ("only the last part counted", "the box must hold every part's points: collect the moved points of all "
+         "the parts (np.vstack) before the min and max; yours holds only the last part's"),
+        ("list of triples not accepted", "a part's points may be a list of (x, y, z) triples: make them an "
+         "array first, np.asarray(points, dtype=float).reshape(-1, 3)"),
     ],
 }
