@@ -20,9 +20,9 @@ WRONG = WrongVersions()
 
 
 def angles(rng, n=8):
-    """Angles in (-π, π), plus one beyond 2π so that degrees/radians and wrapping show."""
+    """Angles in (-π, π), plus one beyond 2π so that degrees/radians and wrapping show, and the ends ±π."""
     out = [(float(a),) for a in rng.uniform(-np.pi, np.pi, n - 1)]
-    return out + [(float(rng.uniform(2 * np.pi, 3 * np.pi)),)]
+    return out + [(float(rng.uniform(2 * np.pi, 3 * np.pi)),), (np.pi,), (-np.pi,)]
 
 
 def offsets(rng, n=8):

@@ -8,7 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..base import Outcome, Raised, Value, compare_allclose, general_inverses, returns_instead_of_raising
+from ..base import ATOL, Outcome, Raised, Value, compare_allclose, compare_pose, general_inverses, \
+    returns_instead_of_raising
 
 # ----------------------------------------------------------------------------- the public cases
 
@@ -35,6 +36,21 @@ def compare_cartesian(args, expected, got):
     if not isinstance(expected, Raised) and got.array is not None and got.array.shape != (3,):
         return Outcome(False, f"shape {got.array.shape}: the task asks for shape (3,)")
     return compare_allclose(args, expected, got)
+
+
+def compare_rotate_about(args, expected, got):
+    """:func:`base.compare_pose`, the translation within 1e-6·(1 + |p| + |t|).
+
+    For a small θ the translation p − RotZ(θ)·p is small but is the difference of two vectors of p's
+    size: float32 rounds it by a few 1e-7·|p|, so a tolerance that follows only |t| would take points
+    from an honest float32 answer.
+    """
+    try:
+        p = float(np.linalg.norm(np.asarray(args[0], dtype=float)))
+        t = float(np.linalg.norm(np.asarray(expected, dtype=float)[:3, 3]))
+    except (TypeError, ValueError, IndexError):
+        return compare_pose(args, expected, got)
+    return compare_pose(args, expected, got, trans_tol=ATOL * (1.0 + p + t) / (1.0 + t))
 
 
 #: invert_transform builds the rigid inverse: every general inverse is ruled out (``base.GENERAL_INVERSES``).

@@ -55,7 +55,7 @@ SPEC = Spec(
                off_limits=("kinelib.robots.cozmo", "kinelib.ik.cozmo_head_look_at")),
         Graded(name="bounding_box", points=3,
                expected=answers.expected_bounding_box, generate=answers.box_cases,
-               public=public.PUBLIC["bounding_box"], compare=compare_allclose, mistakes=MISTAKES["bounding_box"],
+               public=public.PUBLIC["bounding_box"], compare=public.compare_box, mistakes=MISTAKES["bounding_box"],
                off_limits=("kinelib.robots.cozmo",)),
     ],
 )

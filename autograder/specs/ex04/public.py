@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from ..base import Raised, returns_instead_of_raising
+from ..base import ATOL, Raised, compare_allclose, returns_instead_of_raising
 
 # reference/robots.md, "Cozmo": the shoulder's limits are the SDK's lift heights 32 .. 92 mm.
 SHOULDER_LIMITS = (math.asin(-13 / 66), math.asin(47 / 66))
@@ -47,6 +47,22 @@ PUBLIC = {
     "camera_in_base": [(0.0,), (0.3,), (-0.4,)],
     "bounding_box": BOX_PUBLIC,
 }
+
+# ----------------------------------------------------------------------------- judges
+
+
+def compare_box(args, expected, got):
+    """The box's corners within 1e-6·(1 + the box's largest |coordinate|) mm, as a pose's translation is judged.
+
+    A coordinate near 0 is the sum of products of ~70 mm lengths with cosines: float32 rounds it by a few
+    1e-6 mm, so a tolerance without the scale would take points from an honest float32 answer.
+    """
+    try:
+        scale = float(np.max(np.abs(np.asarray(expected, dtype=float))))
+    except (TypeError, ValueError):
+        scale = 0.0
+    return compare_allclose(args, expected, got, atol=ATOL * (1.0 + scale))
+
 
 # ----------------------------------------------------------------------------- detectors
 
