@@ -19,7 +19,8 @@ MISTAKES = join_mistakes(public.HINTS, answers.WRONG)
 SPEC = Spec(
     exercise="ex01",
     title="Homogeneous coordinates",
-    version="8",
+    version="9",
+    n_hidden=12,   # to_cartesian: 8 draws, two tiny non-zero w and a second direction
     functions=[
         Graded(name="translate", points=1, compare_with="kinelib.translate",
                generate=answers.offsets, public=public.PUBLIC["translate"], compare=compare_pose,
@@ -34,7 +35,8 @@ SPEC = Spec(
                generate=answers.angles, public=public.PUBLIC["rot_z"], compare=compare_pose,
                mistakes=MISTAKES["rot_z"], off_limits=public.EQUIVALENTS),
         Graded(name="rotate_about", points=2, compare_with="kinelib.rotate_about",
-               generate=answers.rotate_about_cases, public=public.PUBLIC["rotate_about"], compare=compare_pose,
+               generate=answers.rotate_about_cases, public=public.PUBLIC["rotate_about"],
+               compare=public.compare_rotate_about,
                mistakes=MISTAKES["rotate_about"], off_limits=public.EQUIVALENTS),
         Graded(name="to_cartesian", points=2, compare_with="kinelib.to_cartesian",
                generate=answers.homogeneous_cases, public=public.PUBLIC["to_cartesian"],
