@@ -28,8 +28,8 @@ MISTAKES = join_mistakes(public.HINTS, answers.WRONG)
 SPEC = Spec(
     exercise="ex05",
     title="Inverse kinematics of planar arms",
-    version="5",
-    n_hidden=10,
+    version="6",
+    n_hidden=16,
     functions=[
         Graded(name="fk_2link", points=2, compare_with="kinelib.ik.planar_fk",
                expected=answers.expected_fk_2link, generate=answers.fk_cases, public=public.PUBLIC["fk_2link"],

@@ -66,11 +66,12 @@ def fk_cases(rng, n=8):
 
 
 def one_link_cases(rng, n=8):
+    """One target per quadrant, random ones, then (appended) the base twice: any angle, but an angle."""
     cases = []
     for k in range(n):
         a = rng.uniform(-np.pi, np.pi) if k >= 4 else (k + 0.5) * np.pi / 2  # one per quadrant
         cases.append((*_polar(rng.uniform(2, 30), a), 10.0))
-    return cases
+    return cases + [(0.0, 0.0, 4.0), (0.0, 0.0, 25.0)]
 
 
 def two_link_cases(rng, n=10):
@@ -107,7 +108,29 @@ def two_link_cases(rng, n=10):
         cases[7] = (-abs(L1 - L2), 0.0, L1, L2)
     if n >= 9:  # the base, reachable only because L1 = L2: folded, any θ0
         cases[8] = (0.0, 0.0, 8.0, 8.0)
-    return cases
+    return cases + _more_two_link(rng)
+
+
+def _more_two_link(rng):
+    """A second hidden case for each rule the first ten have once (drawn after them: they stay as they were).
+
+    The inner boundary where rounding puts c2 just below −1 (clipped: both entries); just inside the
+    hole by 1e-3 (out of reach: the clip must not swallow it); the base with L1 = L2 again; the hole
+    with L1 > L2 and with L2 > L1 ([]); far out of reach again.
+    """
+    more = []
+    L1, L2 = 12.0, 5.0
+    for _ in range(500):
+        x, y = _polar(L1 - L2, rng.uniform(-np.pi, np.pi))
+        if (x * x + y * y - L1 * L1 - L2 * L2) / (2 * L1 * L2) < -1:
+            more.append((x, y, L1, L2))
+            break
+    more.append((*_polar(3.0 - 1e-3, rng.uniform(-np.pi, np.pi)), 10.0, 7.0))
+    more.append((0.0, 0.0, 3.5, 3.5))
+    more.append((*_polar(rng.uniform(0.3, 6.5), rng.uniform(-np.pi, np.pi)), 12.0, 5.0))
+    more.append((*_polar(rng.uniform(0.3, 2.5), rng.uniform(-np.pi, np.pi)), 6.0, 9.0))
+    more.append((*_polar(rng.uniform(16, 25), rng.uniform(-np.pi, np.pi)), 6.0, 9.0))
+    return more
 
 
 def closest_cases(rng, n=10):
@@ -130,7 +153,9 @@ def closest_cases(rng, n=10):
         cases[8] = (0.0, 0.0, 12.0, 5.0)
     if n >= 10:  # the base with L1 = L2: reachable (folded), exactly
         cases[9] = (0.0, 0.0, 8.0, 8.0)
-    return cases
+    # appended (the first ten stay as they were): the hole again, with L1 > L2 and with L2 > L1
+    return cases + [(*_polar(rng.uniform(0.2, 6.5), rng.uniform(-np.pi, np.pi)), 12.0, 5.0),
+                    (*_polar(rng.uniform(0.2, 6.5), rng.uniform(-np.pi, np.pi)), 5.0, 12.0)]
 
 
 def three_link_cases(rng, n=10):
@@ -152,7 +177,8 @@ def three_link_cases(rng, n=10):
         cases.append((xw + L3 * math.cos(phi), yw + L3 * math.sin(phi), phi, L1, L2, L3))
     if n >= 9:  # the wrist exactly on the outer boundary (c2 = 1): two equal entries
         cases[8] = (20.0, 0.0, 0.0, 10.0, 7.0, 3.0)
-    return cases
+    # appended: the wrist exactly on the inner boundary, (−3, 0) (c2 = −1: folded back, two equal entries)
+    return cases + [(-3.0, 3.0, np.pi / 2, 10.0, 7.0, 3.0)]
 
 
 # ----------------------------------------------------------------------------- the wrong versions: fk_2link, ik_1link
@@ -178,6 +204,20 @@ def fk_2link_sin_cos_swapped(theta0, theta1, L1, L2):
             L1 * np.cos(theta0) + L2 * np.cos(theta0 + theta1))
 
 
+@WRONG("fk_2link", "L1 and L2 swapped")
+def fk_2link_lengths_swapped(theta0, theta1, L1, L2):
+    import numpy as np
+    return (L2 * np.cos(theta0) + L1 * np.cos(theta0 + theta1), L2 * np.sin(theta0) + L1 * np.sin(theta0 + theta1))
+
+
+@WRONG("ik_1link", "None off the circle")
+def ik_1link_none_off_circle(x, y, L1):
+    import numpy as np
+    if abs(np.hypot(x, y) - L1) > 1e-9:
+        return None                     # "reachable only when r = L1"
+    return float(np.arctan2(y, x))
+
+
 @WRONG("ik_1link", "atan instead of atan2")
 def ik_1link_atan(x, y, L1):
     import numpy as np
@@ -200,18 +240,23 @@ def ik_1link_degrees(x, y, L1):
 
 
 def _two_link(x, y, L1, L2, signs=(1, -1), offset_sign=-1.0, atan=False, reach_test=True, clip=True,
-              boundary_once=False, none_out_of_reach=False):
+              boundary_once=False, none_out_of_reach=False, strict=False, swap=False, c2_sign=1.0,
+              degrees=False):
     """ik_2link by the statement's rules (the solution's formulas), the slip an argument.
 
     ``signs``: the elbows' s2 signs, in order (elbow down first); ``offset_sign``: how θ0 takes the
     angle between the first link and the line to the target (subtracted); ``atan``: atan(y/x) for
     atan2(y, x); ``reach_test``: [] when c2² > 1 + 1e-12; ``clip``: c2 clipped into [−1, 1];
-    ``boundary_once``: one entry where c2 = ±1; ``none_out_of_reach``: None for [].
+    ``boundary_once``: one entry where c2 = ±1; ``none_out_of_reach``: None for []; ``strict``: []
+    where c2² >= 1 (the boundary too); ``swap``: L1 and L2 exchanged in θ0's offset; ``c2_sign``: −1
+    for the interior angle's cosine; ``degrees``: the angles returned in degrees.
     """
     import math
-    c2 = (x * x + y * y - L1 * L1 - L2 * L2) / (2 * L1 * L2)
-    if reach_test and c2 * c2 > 1 + 1e-12:
+    c2 = c2_sign * (x * x + y * y - L1 * L1 - L2 * L2) / (2 * L1 * L2)
+    if (reach_test and c2 * c2 > 1 + 1e-12) or (strict and c2 * c2 >= 1):
         return None if none_out_of_reach else []
+    if swap:
+        L1, L2 = L2, L1
     if clip:
         c2 = max(-1.0, min(1.0, c2))
     out = []
@@ -219,6 +264,8 @@ def _two_link(x, y, L1, L2, signs=(1, -1), offset_sign=-1.0, atan=False, reach_t
         s2 = sign * math.sqrt(1 - c2 * c2)      # past ±1 unclipped: math.sqrt raises ValueError
         direction = math.atan(y / x) if atan else math.atan2(y, x)
         out.append((direction + offset_sign * math.atan2(L2 * s2, L1 + L2 * c2), math.atan2(s2, c2)))
+    if degrees:
+        out = [(math.degrees(t0), math.degrees(t1)) for t0, t1 in out]
     return out[:1] if boundary_once and abs(c2) == 1.0 else out
 
 
@@ -266,6 +313,26 @@ def ik_2link_none(x, y, L1, L2):
     return _two_link(x, y, L1, L2, none_out_of_reach=True)
 
 
+@WRONG("ik_2link", "boundary counted as out of reach")
+def ik_2link_boundary_out(x, y, L1, L2):
+    return _two_link(x, y, L1, L2, strict=True)
+
+
+@WRONG("ik_2link", "L1 and L2 swapped")
+def ik_2link_lengths_swapped(x, y, L1, L2):
+    return _two_link(x, y, L1, L2, swap=True)
+
+
+@WRONG("ik_2link", "interior angle")
+def ik_2link_interior_angle(x, y, L1, L2):
+    return _two_link(x, y, L1, L2, c2_sign=-1.0)
+
+
+@WRONG("ik_2link", "degrees")
+def ik_2link_degrees(x, y, L1, L2):
+    return _two_link(x, y, L1, L2, degrees=True)
+
+
 @WRONG("ik_2link", "no reachability test")
 def ik_2link_no_reach_test(x, y, L1, L2):
     # written with numpy, as the mistake shows: np.sqrt past its domain gives the NaN the hint's
@@ -294,11 +361,12 @@ def ik_2link_clip_everything(x, y, L1, L2):
 # ----------------------------------------------------------------------------- the wrong versions: ik_2link_closest
 
 
-def _closest(x, y, L1, L2, atan_fold=False, scale_by_r=False):
+def _closest(x, y, L1, L2, atan_fold=False, scale_by_r=False, swap_atan2=False):
     """ik_2link_closest (the nearest reachable radius along the target's direction), the slip an argument.
 
     ``atan_fold``: the angle between the first link and the line to the tip by atan of the ratio;
-    ``scale_by_r``: the nearest reachable point as (x, y)·reach / r (a division by zero at the base).
+    ``scale_by_r``: the nearest reachable point as (x, y)·reach / r (a division by zero at the base);
+    ``swap_atan2``: the target's direction as atan2(x, y).
     """
     import math
     r = math.hypot(x, y)
@@ -306,6 +374,8 @@ def _closest(x, y, L1, L2, atan_fold=False, scale_by_r=False):
     if scale_by_r:
         xr, yr = x * reach / r, y * reach / r      # the nearest reachable point, along the target's direction
         a = math.atan2(yr, xr)
+    elif swap_atan2:
+        a = math.atan2(x, y)
     else:
         a = math.atan2(y, x) if r > 0 else 0.0
     c2 = max(-1.0, min(1.0, (reach * reach - L1 * L1 - L2 * L2) / (2 * L1 * L2)))
@@ -348,18 +418,40 @@ def ik_2link_closest_divides_by_r(x, y, L1, L2):
     return _closest(x, y, L1, L2, scale_by_r=True)
 
 
+@WRONG("ik_2link_closest", "inner radius without abs")
+def ik_2link_closest_inner_no_abs(x, y, L1, L2):
+    import math
+    r = math.hypot(x, y)
+    reach = min(max(r, L1 - L2), L1 + L2)          # L1 − L2 < 0 when L2 > L1: the hole is left as it is
+    a = math.atan2(y, x)
+    return _two_link(reach * math.cos(a), reach * math.sin(a), L1, L2)[0]   # []: IndexError
+
+
+@WRONG("ik_2link_closest", "atan2 arguments swapped")
+def ik_2link_closest_atan2_swapped(x, y, L1, L2):
+    return _closest(x, y, L1, L2, swap_atan2=True)
+
+
 # ----------------------------------------------------------------------------- the wrong versions: ik_3link
 
 
-def _three_link(x, y, phi, L1, L2, L3, wrist_sign=-1.0, absolute_phi=False, **slip):
+def _three_link(x, y, phi, L1, L2, L3, wrist_sign=-1.0, absolute_phi=False, no_theta0=False,
+                wrist_swapped=False, phi_degrees=False, **slip):
     """ik_3link: the wrist at the target minus the tool, then ``_two_link`` (``slip``), θ2 = φ − θ0 − θ1;
-    the slip an argument (``wrist_sign``: the tool subtracted; ``absolute_phi``: θ2 = φ)."""
+    the slip an argument (``wrist_sign``: the tool subtracted; ``absolute_phi``: θ2 = φ; ``no_theta0``:
+    θ2 = φ − θ1; ``wrist_swapped``: sin and cos exchanged in the wrist; ``phi_degrees``: φ read as
+    degrees)."""
     import math
-    xw, yw = x + wrist_sign * L3 * math.cos(phi), y + wrist_sign * L3 * math.sin(phi)
+    if phi_degrees:
+        phi = math.radians(phi)
+    c, s = (math.sin(phi), math.cos(phi)) if wrist_swapped else (math.cos(phi), math.sin(phi))
+    xw, yw = x + wrist_sign * L3 * c, y + wrist_sign * L3 * s
     pairs = _two_link(xw, yw, L1, L2, **slip)
     if pairs is None:
         return None
-    return [(t0, t1, phi if absolute_phi else phi - t0 - t1) for t0, t1 in pairs]
+    if absolute_phi:
+        return [(t0, t1, phi) for t0, t1 in pairs]
+    return [(t0, t1, phi - t1 if no_theta0 else phi - t0 - t1) for t0, t1 in pairs]
 
 
 @WRONG("ik_3link", "wrist on the wrong side")
@@ -385,6 +477,21 @@ def ik_3link_up_first(x, y, phi, L1, L2, L3):
 @WRONG("ik_3link", "θ2 = φ")
 def ik_3link_absolute_phi(x, y, phi, L1, L2, L3):
     return _three_link(x, y, phi, L1, L2, L3, absolute_phi=True)
+
+
+@WRONG("ik_3link", "θ2 misses θ0")
+def ik_3link_theta2_misses_theta0(x, y, phi, L1, L2, L3):
+    return _three_link(x, y, phi, L1, L2, L3, no_theta0=True)
+
+
+@WRONG("ik_3link", "wrist with sin and cos swapped")
+def ik_3link_wrist_swapped(x, y, phi, L1, L2, L3):
+    return _three_link(x, y, phi, L1, L2, L3, wrist_swapped=True)
+
+
+@WRONG("ik_3link", "degrees")
+def ik_3link_phi_degrees(x, y, phi, L1, L2, L3):
+    return _three_link(x, y, phi, L1, L2, L3, phi_degrees=True)
 
 
 @WRONG("ik_3link", "None instead of []")

@@ -19,11 +19,18 @@ from ..base import Outcome, Value, angles_close, short
 
 PUBLIC = {
     "fk_2link": [(0.0, np.pi / 2, 10.0, 7.0), (np.pi / 4, -np.pi / 4, 8.0, 8.0)],
-    "ik_1link": [(0.0, 10.0, 10.0), (-3.0, -3.0, 10.0)],
+    "ik_1link": [(0.0, 10.0, 10.0), (-3.0, -3.0, 10.0),
+                 (0.0, 0.0, 10.0)],                             # the base: any angle is right
+
     "ik_2link": [(10.0, 7.0, 10.0, 7.0), (17.0, 0.0, 10.0, 7.0), (30.0, 0.0, 10.0, 7.0),
-                 (-10.0, -7.0, 10.0, 7.0)],                     # x < 0: where atan loses the quadrant
+                 (-10.0, -7.0, 10.0, 7.0),                      # x < 0: where atan loses the quadrant
+                 (0.0, 0.0, 6.0, 6.0),                          # the base, reachable as L1 = L2: two entries
+                 (12.135254915624213, 8.816778784387097, 6.0, 9.0),   # on the boundary, c2 rounds to 1 + 2e-16
+                 (17.001, 0.0, 10.0, 7.0),                      # 1e-3 past the boundary: out of reach, []
+                 (1.0, 1.0, 12.0, 5.0)],                        # in the hole (r < L1 - L2): out of reach, []
     "ik_2link_closest": [(10.0, 7.0, 10.0, 7.0), (40.0, 0.0, 10.0, 7.0), (1.0, 1.0, 12.0, 5.0),
-                         (1.0, 1.0, 5.0, 12.0)],                # the hole with L2 > L1: the fold's direction
+                         (1.0, 1.0, 5.0, 12.0),                 # the hole with L2 > L1: the fold's direction
+                         (0.0, 0.0, 9.0, 4.0)],                 # the base: any direction, 5 mm away
     "ik_3link": [(13.0, 7.0, 0.0, 10.0, 7.0, 3.0), (0.0, 20.0, np.pi / 2, 10.0, 7.0, 3.0),
                  (30.0, 0.0, 0.0, 10.0, 7.0, 3.0)],             # the wrist out of reach: []
 }
@@ -223,6 +230,34 @@ def _none_instead_of_empty(args, expected, got):
     return got.is_none and len(expected) == 0
 
 
+def _none_off_the_circle(args, expected, got):
+    """None where the target is off the circle (√(x² + y²) ≠ L1): the task asks for the angle anyway."""
+    return got.is_none and abs(math.hypot(args[0], args[1]) - args[2]) > _tol(args[2])
+
+
+def _in_the_hole(x, y, L1, L2) -> bool:
+    """True when (x, y) is nearer the base than the folded arm's tip (r < |L1 − L2|, by more than rounding)."""
+    return math.hypot(x, y) < abs(L1 - L2) - _tol(L1, L2)
+
+
+def _not_on_the_inner_circle(args, expected, got):
+    """In the hole, an answer whose tip is not on the inner circle (r = |L1 − L2|): NaN, stretched, anywhere."""
+    x, y, L1, L2 = args
+    if not _in_the_hole(x, y, L1, L2) or got.array is None or got.array.size != 2:
+        return False
+    arr = got.array.reshape(-1)
+    if not np.all(np.isfinite(arr)):
+        return True
+    return abs(float(np.linalg.norm(planar_fk(arr, (L1, L2)))) - abs(L1 - L2)) > _tol(L1, L2)
+
+
+def _no_answer_in_the_hole_l2_longer(args, expected, got):
+    """An error or NaN in the hole with L2 > L1: an inner radius L1 − L2 < 0 leaves the target out of reach."""
+    x, y, L1, L2 = args
+    broken = bool(got.error) or (got.array is not None and bool(np.any(np.isnan(got.array))))
+    return L2 > L1 and _in_the_hole(x, y, L1, L2) and broken
+
+
 def _fails_at_base(args, expected, got):
     """An error or NaN on a target at the base (r = 0), where a division by r breaks."""
     at_base = math.hypot(args[0], args[1]) < 1e-12
@@ -245,11 +280,16 @@ HINTS = {
         ("second angle absolute", "θ1 is measured from the first link: the second link points at θ0 + θ1"),
         ("degrees", "you used degrees: the angles are radians"),
         ("sin and cos swapped", "x uses cos and y uses sin (x = L1 cos θ0 + ...)"),
+        ("L1 and L2 swapped", "L1 is the first link, from the base, and points at θ0; L2 the second, at θ0 + θ1: "
+         "x = L1 cos θ0 + L2 cos(θ0 + θ1)"),
     ],
     "ik_1link": [
         ("atan instead of atan2", _ATAN),
         ("atan2 arguments swapped", "atan2 takes (y, x), in that order"),
         ("degrees", "you returned degrees: the angles are radians"),
+        ("None off the circle", "off the circle (√(x² + y²) ≠ L1) the task asks for the same angle anyway: the arm "
+         "then points at the target, its tip at the closest reachable point; return atan2(y, x), not None",
+         _none_off_the_circle),
     ],
     "ik_2link": [
         ("boundary entry dropped", _BOUNDARY),
@@ -262,22 +302,37 @@ HINTS = {
         ("θ0 offset added", "θ0 = atan2(y, x) − atan2(s2·L2, L1 + c2·L2): the angle between the first link and "
          "the line to the target is subtracted (with +, each θ0 belongs to the other elbow's θ1)"),
         ("None instead of []", _NONE, _none_instead_of_empty),
+        ("boundary counted as out of reach", "on the boundary (c2 = ±1, or past it by rounding: the arm stretched or "
+         "folded back) the target is reachable: return both entries; [] only where c2² > 1 by more than about "
+         "1e-12"),
+        ("L1 and L2 swapped", "the angle between the first link and the line to the target is "
+         "atan2(L2·s2, L1 + L2·c2): the tip in the first link's frame is (L1 + L2 c2, L2 s2); you have L1 and L2 "
+         "exchanged"),
+        ("interior angle", "c2 = cos θ1 = (x² + y² − L1² − L2²)/(2·L1·L2); with L1² + L2² − r² on top it is the "
+         "cosine of the elbow's interior angle, π − θ1"),
+        ("degrees", "you returned degrees: the angles are radians"),
         ("no reachability test", "test reachability first: the target is out of reach when c2² > 1, then return "
          "[]", _nan_instead_of_empty),
         ("c2 not clipped", "on the boundary, rounding can put c2 just past ±1 (1.0000000000000002): clip it into "
          "[-1, 1] before the square root, as the task says, and return both entries"),
         ("clipped without a reachability test", "clip c2 only where rounding put it past ±1 (by less than about "
-         "1e-12); a target farther out is out of reach: return []"),
+         "1e-12); a target farther out is out of reach, too far from the base (c2 > 1) or too near it, in the hole "
+         "r < |L1 − L2| (c2 < −1): return []"),
     ],
     "ik_2link_closest": [
         ("only the outer circle", "the closest point is on the outer circle only when the target is too far; "
-         "inside the inner hole (r < |L1 − L2|) it is on the inner circle, with the elbow folded back"),
+         "inside the inner hole (r < |L1 − L2|) it is on the inner circle, with the elbow folded back",
+         _not_on_the_inner_circle),
         ("folded the wrong way", "inside the hole with L2 > L1, the folded arm's tip lies on the far side of the "
          "base: θ0 = atan2(y, x) + π; atan2(L2·s2, L1 + L2·c2) gives it, atan of the ratio does not"),
         ("no answer when out of reach", "always return one (θ0, θ1): when the target is out of reach, aim at the "
          "closest reachable point", _no_answer_when_unreachable),
         ("divides by r at the base", "at the base (r = 0) every direction is as close as any other: scaling (x, y) "
          "by reach / r divides by zero there; pick any direction (atan2(0, 0) = 0 will do)", _fails_at_base),
+        ("inner radius without abs", "the inner circle's radius is |L1 − L2|: with L2 > L1, L1 − L2 is negative, the "
+         "target in the hole is left where it is, out of reach", _no_answer_in_the_hole_l2_longer),
+        ("atan2 arguments swapped", "atan2 takes (y, x): the closest point lies in the target's direction, "
+         "atan2(y, x)"),
     ],
     "ik_3link": [
         ("wrist on the wrong side", "the wrist is at the target minus the tool: (x − L3 cos φ, y − L3 sin φ)"),
@@ -285,6 +340,9 @@ HINTS = {
         ("only one branch", _ONE_BRANCH),
         ("elbow up first", _ORDER),
         ("θ2 = φ", "φ is the tool's absolute angle: θ2 = φ − θ0 − θ1"),
+        ("θ2 misses θ0", "φ is the sum of all three joint angles: θ2 = φ − θ0 − θ1"),
         ("None instead of []", _NONE, _none_instead_of_empty),
+        ("wrist with sin and cos swapped", "the wrist is at (x − L3 cos φ, y − L3 sin φ): cos goes with x"),
+        ("degrees", "φ is in radians, like the angles you return"),
     ],
 }

@@ -33,8 +33,8 @@ MISTAKES = join_mistakes(public.HINTS, answers.WRONG)
 SPEC = Spec(
     exercise="ex07",
     title="Numerical inverse kinematics",
-    version="4",
-    n_hidden=10,
+    version="5",
+    n_hidden=13,
     functions=[
         Graded(name="jacobian_2link", points=2,
                expected=answers.expected_jacobian, generate=answers.jacobian_cases,

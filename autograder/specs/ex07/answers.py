@@ -108,6 +108,28 @@ def lm_cases(rng, n=10):
         out.append((float(x), float(y), lengths, limits))
     if n >= 10:   # the base: reached with the three links as a triangle (θ1 = θ2 = 120°)
         out[9] = (0.0, 0.0, [5.0, 5.0, 5.0], [(-2.5, 2.5)] * 3)
+    return out + _one_elbow_allowed(rng)
+
+
+def _one_elbow_allowed(rng, n=3):
+    """2-link targets whose elbow nearer θ = 0 lies outside the limits (θ0 < 0), the lecture's hard case.
+
+    Drawn after the first ten (they stay as they were).  The allowed elbow is q = (β + δ, −γ); the other,
+    (β − δ, +γ), has θ0 < 0 where the limits start at 0.  From θ = 0 the search heads for the other
+    one and stalls on θ0 = 0 when clipped, or ends outside the limits when not: the limits and the
+    restarts decide these.
+    """
+    out = []
+    for _ in range(n):
+        L1, L2 = (float(v) for v in rng.uniform(4, 12, 2))
+        gamma = float(rng.uniform(1.0, 1.6))
+        delta = math.atan2(L2 * math.sin(gamma), L1 + L2 * math.cos(gamma))
+        beta = float(rng.uniform(0.2, 0.7)) * delta
+        q = (beta + delta, -gamma)
+        limits = [(0.0, q[0] + float(rng.uniform(0.3, 0.8))),
+                  (-gamma - float(rng.uniform(0.3, 0.8)), gamma + float(rng.uniform(0.3, 0.8)))]
+        x, y = planar_fk(q, [L1, L2])
+        out.append((float(x), float(y), [L1, L2], limits))
     return out
 
 
@@ -133,6 +155,21 @@ def jacobian_sign(theta0, theta1, L1, L2):
     import numpy as np
     s0, c0, s01, c01 = np.sin(theta0), np.cos(theta0), np.sin(theta0 + theta1), np.cos(theta0 + theta1)
     return np.array([[L1 * s0 + L2 * s01, L2 * s01], [-L1 * c0 - L2 * c01, -L2 * c01]])
+
+
+@WRONG("jacobian_2link", "L1 and L2 swapped")
+def jacobian_lengths_swapped(theta0, theta1, L1, L2):
+    import numpy as np
+    s0, c0, s01, c01 = np.sin(theta0), np.cos(theta0), np.sin(theta0 + theta1), np.cos(theta0 + theta1)
+    return np.array([[-L2 * s0 - L1 * s01, -L1 * s01], [L2 * c0 + L1 * c01, L1 * c01]])
+
+
+@WRONG("jacobian_2link", "degrees")
+def jacobian_degrees(theta0, theta1, L1, L2):
+    import numpy as np
+    t0, t01 = np.radians(theta0), np.radians(theta0 + theta1)
+    return np.array([[-L1 * np.sin(t0) - L2 * np.sin(t01), -L2 * np.sin(t01)],
+                     [L1 * np.cos(t0) + L2 * np.cos(t01), L2 * np.cos(t01)]])
 
 
 @WRONG("jacobian_2link", "first column misses link 2")
@@ -186,6 +223,19 @@ def gd_jacobian_once(theta, target, L1, L2, alpha, n_steps):
         s0, c0, s01, c01 = np.sin(t[0]), np.cos(t[0]), np.sin(t[0] + t[1]), np.cos(t[0] + t[1])
         f = np.array([L1 * c0 + L2 * c01, L1 * s0 + L2 * s01])
         t = t + alpha * J.T @ (np.asarray(target, dtype=float) - f)
+    return t
+
+
+@WRONG("gradient_descent_ik", "error computed once")
+def gd_error_once(theta, target, L1, L2, alpha, n_steps):
+    import numpy as np
+    t = np.array(theta, dtype=float)
+    s0, c0, s01, c01 = np.sin(t[0]), np.cos(t[0]), np.sin(t[0] + t[1]), np.cos(t[0] + t[1])
+    e = np.asarray(target, dtype=float) - np.array([L1 * c0 + L2 * c01, L1 * s0 + L2 * s01])
+    for _ in range(n_steps):
+        s0, c0, s01, c01 = np.sin(t[0]), np.cos(t[0]), np.sin(t[0] + t[1]), np.cos(t[0] + t[1])
+        J = np.array([[-L1 * s0 - L2 * s01, -L2 * s01], [L1 * c0 + L2 * c01, L2 * c01]])
+        t = t + alpha * J.T @ e
     return t
 
 
@@ -251,6 +301,27 @@ def dls_undamped(theta, target, L1, L2, damping):
     J = np.array([[-L1 * s0 - L2 * s01, -L2 * s01], [L1 * c0 + L2 * c01, L2 * c01]])
     e = np.asarray(target, dtype=float) - np.array([L1 * c0 + L2 * c01, L1 * s0 + L2 * s01])
     return t + np.linalg.solve(J.T @ J, J.T @ e)
+
+
+@WRONG("dls_step", "J and Jᵀ exchanged")
+def dls_j_for_jt(theta, target, L1, L2, damping):
+    import numpy as np
+    t = np.array(theta, dtype=float)
+    s0, c0, s01, c01 = np.sin(t[0]), np.cos(t[0]), np.sin(t[0] + t[1]), np.cos(t[0] + t[1])
+    J = np.array([[-L1 * s0 - L2 * s01, -L2 * s01], [L1 * c0 + L2 * c01, L2 * c01]])
+    e = np.asarray(target, dtype=float) - np.array([L1 * c0 + L2 * c01, L1 * s0 + L2 * s01])
+    return t + np.linalg.solve(J @ J.T + damping ** 2 * np.eye(2), J @ e)
+
+
+@WRONG("dls_step", "damping scaled by the diagonal")
+def dls_marquardt_scaling(theta, target, L1, L2, damping):
+    import numpy as np
+    t = np.array(theta, dtype=float)
+    s0, c0, s01, c01 = np.sin(t[0]), np.cos(t[0]), np.sin(t[0] + t[1]), np.cos(t[0] + t[1])
+    J = np.array([[-L1 * s0 - L2 * s01, -L2 * s01], [L1 * c0 + L2 * c01, L2 * c01]])
+    e = np.asarray(target, dtype=float) - np.array([L1 * c0 + L2 * c01, L1 * s0 + L2 * s01])
+    A = J.T @ J
+    return t + np.linalg.solve(A + damping ** 2 * np.diag(np.diag(A)), J.T @ e)
 
 
 @WRONG("dls_step", "gradient step")
@@ -346,3 +417,65 @@ def ik_lm_column(x, y, lengths, limits):
         if np.linalg.norm(e) < best_err:
             best, best_err = theta, float(np.linalg.norm(e))
     return best.reshape(-1, 1)                 # a column vector, where the task asks for shape (n,)
+
+
+def _lm(x, y, lengths, limits, tol=1e-20, degrees=False, two_links=False):
+    """ik_lm by the statement (clipped LM, θ = 0 clipped and 8 seeded random starts), the slip an argument.
+
+    ``tol``: the stopping test on |e|²; ``degrees``: the limits read as degrees; ``two_links``: the
+    Jacobian of θ0 and θ1 only (the loop breaks for other arms).
+    """
+    import numpy as np
+    L = np.asarray(lengths, dtype=float)
+    lo, hi = np.array(limits, dtype=float).T
+    if degrees:
+        lo, hi = np.radians(lo), np.radians(hi)
+    target = np.array([x, y], dtype=float)
+
+    def error(theta):
+        phi = np.cumsum(theta)
+        return target - np.array([np.sum(L * np.cos(phi)), np.sum(L * np.sin(phi))])
+
+    def jacobian(theta):
+        phi = np.cumsum(theta)
+        dx, dy = -L * np.sin(phi), L * np.cos(phi)
+        if two_links:
+            return np.array([[dx[0] + dx[1], dx[1]], [dy[0] + dy[1], dy[1]]])
+        return np.array([np.cumsum(dx[::-1])[::-1], np.cumsum(dy[::-1])[::-1]])
+
+    rng = np.random.default_rng(0)
+    best, best_err = None, np.inf
+    for start in [np.clip(np.zeros(len(L)), lo, hi)] + [rng.uniform(lo, hi) for _ in range(8)]:
+        theta, lam = start, 1.0
+        e = error(theta)
+        for _ in range(100):
+            J = jacobian(theta)
+            step = np.linalg.solve(J.T @ J + lam ** 2 * np.eye(len(L)), J.T @ e)
+            trial = np.clip(theta + step, lo, hi)
+            e_trial = error(trial)
+            if e_trial @ e_trial < e @ e:
+                theta, e, lam = trial, e_trial, max(lam * 0.5, 1e-6)
+            else:
+                lam *= 4.0
+            if e @ e < tol or lam > 1e6 or np.abs(step).max() < 1e-13:
+                break
+        if np.linalg.norm(e) < best_err:
+            best, best_err = theta, float(np.linalg.norm(e))
+        if best_err < 1e-9 or e @ e < tol:
+            break
+    return best
+
+
+@WRONG("ik_lm", "stopped before converging")
+def ik_lm_loose_tolerance(x, y, lengths, limits):
+    return _lm(x, y, lengths, limits, tol=1e-4)       # |e| < 1e-2 mm counts as "there"
+
+
+@WRONG("ik_lm", "limits taken as degrees")
+def ik_lm_degree_limits(x, y, lengths, limits):
+    return _lm(x, y, lengths, limits, degrees=True)
+
+
+@WRONG("ik_lm", "fixed number of links")
+def ik_lm_two_links_only(x, y, lengths, limits):
+    return _lm(x, y, lengths, limits, two_links=True)

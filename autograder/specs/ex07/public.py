@@ -56,6 +56,24 @@ def compare_angles(args, expected, got: Value) -> Outcome:
     return compare_allclose(args, expected, got)
 
 
+def _rows_sign_flipped(args, expected, got):
+    """The Jacobian with the sign of one row or of both flipped (a derivative of cos or sin with the wrong sign)."""
+    arr = got.array
+    if arr is None or got.error or arr.shape != (2, 2) or not np.all(np.isfinite(arr)):
+        return False
+    J = np.asarray(expected, dtype=float)
+    return any(np.allclose(arr, np.diag(s) @ J, atol=1e-6, rtol=1e-6) for s in ((-1, 1), (1, -1), (-1, -1)))
+
+
+def _second_column_absolute(args, expected, got):
+    """The second column of link 2 pointing at θ1 alone: (−L2 sin θ1, L2 cos θ1)."""
+    arr = got.array
+    if arr is None or got.error or arr.shape != (2, 2):
+        return False
+    t0, t1, L1, L2 = args
+    return bool(np.allclose(arr[:, 1], [-L2 * math.sin(t1), L2 * math.cos(t1)], atol=1e-6, rtol=1e-6))
+
+
 def _flat_but_same(args, expected, got):
     """The right numbers in a column or a row where the task asks for shape (n,)."""
     arr = got.array
@@ -130,6 +148,89 @@ def _inside_but_short(args, expected, got):
                 np.linalg.norm(planar_fk(theta, args[2]) - [args[0], args[1]]) > expected + 1e-4)
 
 
+def _jacobian_n(theta, lengths):
+    """The n-link arm's 2xn Jacobian at theta, by kinelib (``kinelib.ik.jacobian`` of ``planar_arm``)."""
+    import kinelib.ik
+    import kinelib.robots
+    n = len(lengths)
+    return kinelib.ik.jacobian(kinelib.robots.planar_arm(list(lengths)), f"J{n}",
+                               {f"J{i}": float(t) for i, t in enumerate(theta)})[:2]
+
+
+#: How far from stationary an answer may be and still count as a point the search cannot leave: the
+#: downhill direction of the free joints (Jᵀe without the components that push a joint at its limit
+#: past it) relative to |J|·|e|.  A search that converged to a local minimum leaves it at rounding
+#: level (1e-8 and below); one stopped early, with |e| still shrinking, leaves it near σ_min/σ_max
+#: of J (1e-2 and above away from a singularity).
+STATIONARY = 1e-4
+
+#: A miss this small, relative to the arm's length, is a search stopped on its way in: LM converges
+#: quadratically near a solution, so a loose stopping test or too few iterations leave 1e-5 to 1e-2
+#: of the arm (a loose |e|² < 1e-4 leaves up to 1e-2 mm of a 20 mm arm); a start stuck in another
+#: basin, or against a limit, misses by a good part of a link (the graded cases: 0.6 mm and more).
+NEARLY_THERE = 1e-2
+
+
+def _downhill(args, got):
+    """At the answer: (the relative size of the free joints' downhill direction, whether a joint is at a
+    limit), or None when the answer is not a configuration inside the limits."""
+    x, y, lengths, limits = args
+    if got.array is None or got.array.size != len(lengths) or _outside_limits(args, None, got):
+        return None
+    theta = _in_limit_range(got.array.reshape(-1), limits)
+    if not np.all(np.isfinite(theta)):
+        return None
+    e = np.array([x, y]) - planar_fk(theta, lengths)
+    J = _jacobian_n(theta, lengths)
+    g = J.T @ e
+    lo, hi = np.asarray(limits, dtype=float).T
+    at_lo, at_hi = theta <= lo + 1e-9, theta >= hi - 1e-9
+    g[(at_lo & (g < 0)) | (at_hi & (g > 0))] = 0.0
+    scale = np.linalg.norm(J, 2) * np.linalg.norm(e)
+    return (float(np.linalg.norm(g) / scale) if scale > 0 else 0.0), bool(np.any(at_lo | at_hi))
+
+
+def _stopped_early(args, expected, got) -> bool:
+    """Inside the limits and short, but on its way in: nearly there, or still moving downhill with no
+    joint on a limit (neither a local minimum nor stuck against a limit)."""
+    state = _downhill(args, got)
+    if state is None or not _inside_but_short(args, expected, got):
+        return False
+    rel, on_a_limit = state
+    theta = _in_limit_range(got.array.reshape(-1), args[3])
+    miss = float(np.linalg.norm(planar_fk(theta, args[2]) - [args[0], args[1]])) - expected
+    return miss <= NEARLY_THERE * float(np.sum(args[2])) or (rel > STATIONARY and not on_a_limit)
+
+
+def _short_and_still_moving(args, expected, got):
+    """``detect`` of "stopped before converging"."""
+    return _stopped_early(args, expected, got)
+
+
+def _short_and_stationary(args, expected, got):
+    """``detect`` of "stuck": inside the limits, short of the best, and not on its way in (a start in the
+    wrong basin, a local minimum, a limit where the clipped step is zero)."""
+    return _inside_but_short(args, expected, got) and not _stopped_early(args, expected, got)
+
+
+def _inside_degree_limits(args, expected, got):
+    """Every angle inside the limits read as degrees (lo·π/180, hi·π/180), one of them on such a limit
+    (those limits are far too narrow for the target: the search presses against them)."""
+    if got.array is None or got.array.size != len(args[2]) or not np.all(np.isfinite(got.array)):
+        return False
+    theta = got.array.reshape(-1)
+    lo, hi = np.radians(np.asarray(args[3], dtype=float)).T
+    inside = np.all(theta >= lo - 1e-9) and np.all(theta <= hi + 1e-9)
+    return bool(inside and np.any((np.abs(theta - lo) < 1e-9) | (np.abs(theta - hi) < 1e-9)))
+
+
+def _not_two_links(args, expected, got):
+    """An arm of other than two links, where the answer is an error or not n angles: code written for
+    θ0, θ1 only (a 2x2 Jacobian against n joints raises; a 2-angle answer has the wrong size)."""
+    n = len(args[2])
+    return n != 2 and (bool(got.error) or got.array is None or got.array.size != n)
+
+
 def undamped(wrong):
     """``detect`` of "damping left out", made from its wrong version (the undamped step, ``FromWrong``):
     where JᵀJ is singular (the stretched arm), any failure (an error or junk); elsewhere that step's value."""
@@ -170,21 +271,31 @@ HINTS = {
     "jacobian_2link": [
         ("transposed", "one column per joint: column j is ∂(x, y)/∂θj (you have one row per joint)"),
         ("second angle absolute", "link 2 points at θ0 + θ1: differentiate L2·cos(θ0 + θ1), which depends on "
-         "both angles"),
-        ("signs flipped", "d/dθ cos θ = −sin θ and d/dθ sin θ = +cos θ"),
+         "both angles", _second_column_absolute),
+        ("signs flipped", "d/dθ cos θ = −sin θ and d/dθ sin θ = +cos θ", _rows_sign_flipped),
         ("first column misses link 2", "turning joint 0 moves the whole arm: ∂x/∂θ0 = −L1 sin θ0 − L2 sin(θ0 + θ1)"),
+        ("L1 and L2 swapped", "L1 is the first link (from the base, at θ0), L2 the second (at θ0 + θ1): "
+         "∂x/∂θ1 = −L2 sin(θ0 + θ1)"),
+        ("degrees", "the angles are radians: no conversion"),
     ],
     "gradient_descent_ik": [
-        ("error reversed", "the error is target − f(θ): with f(θ) − target every step goes uphill"),
+        ("error reversed", "every step goes uphill: the error is target − f(θ) and the step adds α Jᵀe (with "
+         "f(θ) − target, or θ − α Jᵀe, the arm moves away from the target)"),
         ("J instead of Jᵀ", "the gradient of ½|e|² is −Jᵀe: multiply the error by the transpose"),
         ("only one step", "take exactly n_steps steps"),
         ("one step too many", "take exactly n_steps steps (range(n_steps)): with n_steps = 0 the answer is θ itself"),
         ("Jacobian computed once", "recompute J at every step: it changes with θ"),
+        ("error computed once", "recompute the error e = target − f(θ) at every step: it shrinks as θ moves"),
         ("a column vector", _SHAPE, _flat_but_same),
     ],
     "dls_step": [
         ("λ not squared", "the damping term is λ²I (damping = λ)"),
-        ("error reversed", "the error is target − f(θ)"),
+        ("error reversed", "the step goes away from the target: the error is target − f(θ), and the new θ is "
+         "θ + Δθ (with f(θ) − target, or θ − Δθ, it moves the wrong way)"),
+        ("J and Jᵀ exchanged", "Δθ solves (JᵀJ + λ²I) Δθ = Jᵀe: you have J Jᵀ and J e (J's transpose where J "
+         "belongs)"),
+        ("damping scaled by the diagonal", "the damping term is λ² times the identity: λ²·diag(JᵀJ) is Marquardt's "
+         "scaling, another method"),
         ("gradient step", "that is a gradient step θ + Jᵀe: solve (JᵀJ + λ²I) Δθ = Jᵀe instead"),
         ("returned the step", "return the new θ = θ + Δθ, not Δθ"),
         ("damping left out", "that is the undamped Gauss-Newton step (JᵀJ)⁻¹Jᵀe, which fails where J is singular "
@@ -192,10 +303,19 @@ HINTS = {
         ("a column vector", _SHAPE, _flat_but_same),
     ],
     "ik_lm": [
+        ("limits taken as degrees", "the limits are radians, like θ: use them as they are", _inside_degree_limits),
         ("joint limits ignored", "the answer must lie inside the limits: clip every trial θ onto them",
          _outside_limits),
         ("a column vector", _SHAPE, _flat_but_same),
+        ("fixed number of links", "the arm has any number n >= 1 of links: build J with one column per joint "
+         "(column j sums the links from j to the tip) and θ of shape (n,); arms of 1, 3 and 4 links fail",
+         _not_two_links),
+        ("stopped before converging", "the search stopped where the tip could still get closer (the downhill "
+         "direction Jᵀe, inside the limits, is not zero there): run it to convergence, with a tight stopping test "
+         "(|e|² below 1e-20, or a step below 1e-13), enough iterations (100 or so) and λ shrunk after a step that "
+         "lowers |e|, grown after one that raises it; and check the n-link Jacobian (column j sums the links from "
+         "j to the tip)", _short_and_still_moving),
         ("stuck (no restarts?)", "the search stopped short of the target (against a limit or in a local minimum): "
-         "restart from several random configurations inside the limits and keep the best", _inside_but_short),
+         "restart from several random configurations inside the limits and keep the best", _short_and_stationary),
     ],
 }
