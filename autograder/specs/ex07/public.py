@@ -47,13 +47,20 @@ def _jacobian(theta, L1, L2):
 # ----------------------------------------------------------------------------- judging
 
 
+#: How close θ after gradient descent or a DLS step must be (absolute and relative, rad): float32
+#: arithmetic (eps 1.2e-7) grows through the solve by up to cond(JᵀJ + λ²I), about 1e3 for the graded
+#: λ >= 0.5 and |J| <= 17, and over up to 30 gradient steps: errors up to ~1e-5 (measured 5e-6).
+#: Every known slip moves θ by 1e-3 or more.
+STEP_TOL = 1e-4
+
+
 def compare_angles(args, expected, got: Value) -> Outcome:
     """``compare_allclose`` with the stated shape (2,): a (2, 1) column or a (1, 2) row is another answer."""
     if got.array is not None and not got.error and got.array.shape != np.shape(expected) \
             and got.array.size == np.size(expected):
         return Outcome(False, f"shape {got.array.shape}: the task asks for θ as an array of shape "
                               f"{np.shape(expected)}")
-    return compare_allclose(args, expected, got)
+    return compare_allclose(args, expected, got, atol=STEP_TOL, rtol=STEP_TOL)
 
 
 def _rows_sign_flipped(args, expected, got):
@@ -85,6 +92,12 @@ def _flat_but_same(args, expected, got):
                                                               atol=1e-6, rtol=1e-6))
 
 
+#: How far past a limit a joint may be and still count as on it (rad): a float32 answer clipped onto
+#: float32(lo) is up to 1.2e-7 rad from lo for |lo| < π (float32's spacing there is 2.4e-7), and
+#: rounding in float64 leaves far less; 1e-6 takes both and no slip hides in it.
+LIMIT_TOL = 1e-6
+
+
 def judge_lm(args, expected, got: Value) -> Outcome:
     x, y, lengths, limits = args
     if got.error or got.is_none or got.unreadable or got.array is None:
@@ -99,7 +112,7 @@ def judge_lm(args, expected, got: Value) -> Outcome:
         return Outcome(False, "the answer contains NaN or infinity")
     theta = _in_limit_range(theta, limits)
     lo, hi = np.asarray(limits, dtype=float).T
-    if np.any(theta < lo - 1e-9) or np.any(theta > hi + 1e-9):
+    if np.any(theta < lo - LIMIT_TOL) or np.any(theta > hi + LIMIT_TOL):
         return Outcome(False, f"{short(got.array.reshape(-1))} is outside the joint limits "
                               f"{short(np.asarray(limits))}")
     dist = float(np.linalg.norm(planar_fk(theta, lengths) - [x, y]))
@@ -121,13 +134,13 @@ def text_lm(args, expected) -> str:
 
 
 def _in_limit_range(theta, limits):
-    """Each angle moved by a multiple of 2π into [lo − 1e-9, lo − 1e-9 + 2π): the same joint position.
+    """Each angle moved by a multiple of 2π into [lo − LIMIT_TOL, lo − LIMIT_TOL + 2π): the same joint position.
 
     The limits this spec uses lie inside (−π, π), so an angle equal to an in-limit one modulo 2π
     (say 0.1 − 2π) is moved into the limits and judged as the configuration it is; an angle a
     rounding error below ``lo`` stays where it is.
     """
-    lo = np.asarray(limits, dtype=float)[:, 0] - 1e-9
+    lo = np.asarray(limits, dtype=float)[:, 0] - LIMIT_TOL
     theta = np.asarray(theta, dtype=float)
     return np.where((theta >= lo) & (theta < lo + 2 * np.pi), theta, lo + np.mod(theta - lo, 2 * np.pi))
 
@@ -137,7 +150,7 @@ def _outside_limits(args, expected, got):
         return False
     lo, hi = np.asarray(args[3], dtype=float).T
     theta = _in_limit_range(got.array.reshape(-1), args[3])
-    return bool(np.any(theta < lo - 1e-9) or np.any(theta > hi + 1e-9))
+    return bool(np.any(theta < lo - LIMIT_TOL) or np.any(theta > hi + LIMIT_TOL))
 
 
 def _inside_but_short(args, expected, got):
@@ -185,7 +198,7 @@ def _downhill(args, got):
     J = _jacobian_n(theta, lengths)
     g = J.T @ e
     lo, hi = np.asarray(limits, dtype=float).T
-    at_lo, at_hi = theta <= lo + 1e-9, theta >= hi - 1e-9
+    at_lo, at_hi = theta <= lo + LIMIT_TOL, theta >= hi - LIMIT_TOL
     g[(at_lo & (g < 0)) | (at_hi & (g > 0))] = 0.0
     scale = np.linalg.norm(J, 2) * np.linalg.norm(e)
     return (float(np.linalg.norm(g) / scale) if scale > 0 else 0.0), bool(np.any(at_lo | at_hi))
@@ -221,8 +234,8 @@ def _inside_degree_limits(args, expected, got):
         return False
     theta = got.array.reshape(-1)
     lo, hi = np.radians(np.asarray(args[3], dtype=float)).T
-    inside = np.all(theta >= lo - 1e-9) and np.all(theta <= hi + 1e-9)
-    return bool(inside and np.any((np.abs(theta - lo) < 1e-9) | (np.abs(theta - hi) < 1e-9)))
+    inside = np.all(theta >= lo - LIMIT_TOL) and np.all(theta <= hi + LIMIT_TOL)
+    return bool(inside and np.any((np.abs(theta - lo) < LIMIT_TOL) | (np.abs(theta - hi) < LIMIT_TOL)))
 
 
 def _not_two_links(args, expected, got):
