@@ -18,7 +18,9 @@ from __future__ import annotations
 import argparse
 import hashlib
 import io
+import importlib
 import os
+import pkgutil
 import sys
 import threading
 import time
@@ -326,6 +328,7 @@ def _grade_all(paths, args, limits, journal=None) -> list:
         for job in pending:
             progress.step(_shown(os.path.basename(one(job).path)))
         return [j.report for j in jobs]
+    _import_before_threads({j.exercise for j in pending})
     pool = ThreadPoolExecutor(max_workers=args.jobs)
     futures = [pool.submit(one, job) for job in pending]
     try:
@@ -338,6 +341,26 @@ def _grade_all(paths, args, limits, journal=None) -> list:
         raise
     pool.shutdown()
     return [j.report for j in jobs]
+
+
+def _import_before_threads(exercises) -> None:
+    """Import the batch's specs and kinelib's modules now, in this thread alone.
+
+    The judges import kinelib where they need it; two job threads importing
+    kinelib's modules at once can meet in its circular imports and one gets
+    Python's ``_DeadlockError`` (seen with ``--jobs 2`` under load), which is
+    the grader's trouble, not the student's.  Once imported, they are only
+    read.  ``kinelib.display`` (matplotlib) is left out: no judge draws.
+    """
+    for exercise in sorted(e for e in exercises if e):
+        try:
+            specs.load(exercise)
+        except (KeyError, ValueError):
+            continue    # its report says so when the job runs
+    import kinelib
+    for module in pkgutil.walk_packages(kinelib.__path__, "kinelib."):
+        if module.name != "kinelib.display":
+            importlib.import_module(module.name)
 
 
 # ----------------------------------------------------------------------------- output

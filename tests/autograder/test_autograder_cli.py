@@ -8,6 +8,7 @@ import json
 import os
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -200,3 +201,27 @@ def test_check_says_kinelib_is_off_limits(capsys):
     assert results["translate"].score == 0
     assert "off limits" in capsys.readouterr().out
     assert kinelib.translate(1, 2, 3)[0, 3] == 1   # kinelib itself is restored afterwards
+
+
+def test_every_module_a_judge_imports_is_imported_before_the_job_threads():
+    """``--jobs 2``: no judge's own ``import kinelib...`` is left for two job threads to race on.
+
+    Two threads importing kinelib's modules at once can meet in its circular
+    imports (``_DeadlockError``); ``cli._import_before_threads`` imports them
+    first in one thread.  The truth: the imports written in the spec packages.
+    """
+    import re
+
+    wanted = set()
+    for path in (Path(REPO) / "autograder" / "specs").rglob("*.py"):
+        for m in re.finditer(r"^\s*(?:import (kinelib[\w.]*)|from (kinelib[\w.]*) import)", path.read_text(), re.M):
+            wanted.add(m.group(1) or m.group(2))
+    assert "kinelib.ik" in wanted, wanted       # the scan finds what it looks for
+    code = ("import sys; from autograder import cli, specs\n"
+            "before = {m for m in sys.modules if m.startswith('kinelib')}\n"
+            "cli._import_before_threads(set(specs.available()) | {None, 'ex99'})\n"
+            f"missing = sorted(m for m in {sorted(wanted)!r} if m not in sys.modules)\n"
+            "print(missing, 'kinelib.display' in sys.modules)")
+    proc = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.split() == ["[]", "False"], proc.stdout
