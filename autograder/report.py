@@ -69,21 +69,39 @@ def text(report) -> str:
     return "\n".join(lines)
 
 
-def summary(reports, notes=()) -> str:
-    """One closing paragraph for a batch: how many, the mean and the range of the scores.
+def _exercise_line(exercise: str, graded: list) -> str:
+    """``ex01: 3 submissions: mean 76% of the points, median 80%, lowest 50%, highest 100%; 1 with full marks``."""
+    import statistics
 
-    ``notes`` (the run's own, e.g. why the journal was not used) and weak
-    isolation are said even for a single submission.
+    fractions = [r.score / r.max_score for r in graded]
+    full = sum(r.score == r.max_score for r in graded)
+    count = f"{len(graded)} submission" + ("s" if len(graded) != 1 else "")
+    return (f"{exercise}: {count}: mean {100 * statistics.fmean(fractions):.0f}% of the points, median "
+            f"{100 * statistics.median(fractions):.0f}%, lowest {100 * min(fractions):.0f}%, "
+            f"highest {100 * max(fractions):.0f}%; {full} with full marks")
+
+
+def summary(reports, notes=()) -> str:
+    """One closing paragraph for a batch: per exercise, how many, the mean, median and range of the scores.
+
+    Each exercise is summarised on its own line (a mean over different
+    exercises says nothing); submissions that were not graded (no exercise
+    found, unreadable) are counted apart.  ``notes`` (the run's own, e.g. why
+    the journal was not used) and weak isolation are said even for a single
+    submission.
     """
     reports = list(reports)
     lines = []
     graded = [r for r in reports if r.max_score]
-    if len(reports) >= 2 and graded:
-        fractions = [r.score / r.max_score for r in graded]
-        full = sum(r.score == r.max_score for r in graded)
-        lines.append(f"{len(reports)} submissions: mean {100 * sum(fractions) / len(fractions):.0f}% of the "
-                     f"points, lowest {100 * min(fractions):.0f}%, highest {100 * max(fractions):.0f}%; "
-                     f"{full} with full marks")
+    if len(reports) >= 2:
+        by_exercise: dict = {}
+        for r in graded:
+            by_exercise.setdefault(_one_line(r.exercise or "?"), []).append(r)
+        if len(by_exercise) > 1:
+            lines.append(f"{len(reports)} submissions, {len(by_exercise)} exercises:")
+        lines += [_exercise_line(ex, by_exercise[ex]) for ex in sorted(by_exercise)]
+        if len(graded) < len(reports):
+            lines.append(f"{len(reports) - len(graded)} of {len(reports)} submission(s) not graded")
     weak = sum(bool(r.weak_isolation) for r in reports)
     if weak:
         lines.append(f"weak isolation: {weak} of {len(reports)} submission(s) ran without a real "

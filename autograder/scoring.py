@@ -6,12 +6,14 @@ values it computed and the values it read at the wire.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .results import FailingCase, TestResult
 from .specs.base import Mistake, Outcome, Raised, Symbol, Value, short
 
-__all__ = ["score_function", "describe_args", "match_mistake", "match_mistakes", "ignores_input",
+__all__ = ["score_function", "describe_args", "exact_number", "match_mistake", "match_mistakes", "ignores_input",
            "ARGUMENT_CHANGED", "MAX_MISTAKES"]
 
 #: The name of the one mistake every graded function can make: it changed an argument it was given.
@@ -175,20 +177,59 @@ def match_mistakes(g, failing, cache=None) -> list:
     return found
 
 
-def describe_args(name, args) -> str:
-    """``rot_z(1.571)``, with long inputs summarised."""
+def exact_number(v) -> str:
+    """``v`` as the shortest text that reads back as the same float: ``8``, ``0.5``, ``0.3703230542683139``."""
+    v = float(v)
+    if math.isfinite(v) and v.is_integer() and abs(v) < 1e15 and (v != 0 or math.copysign(1.0, v) > 0):
+        return str(int(v))          # 8, not 8.0; -0.0 stays -0.0
+    return repr(v)
+
+
+def _exact_array(a) -> str:
+    """An array (or nested list) of numbers in full, each by :func:`exact_number`: it reads back exactly."""
+    def text(x):
+        return "[" + ", ".join(text(v) for v in x) + "]" if isinstance(x, list) else exact_number(x)
+    return text(np.asarray(a, dtype=float).tolist())
+
+
+def _is_number(a) -> bool:
+    return type(a) in (int, float) or isinstance(a, (np.floating, np.integer))
+
+
+def describe_args(name, args, exact: bool = False) -> str:
+    """``rot_z(1.5707963267948966)``: the call as a student can paste it, long inputs summarised.
+
+    A number is shown in full (the shortest text that reads back as the same
+    float, so a case on a boundary reproduces: ``ik_2link(0.3703230542683139,
+    -15.995713827006202, 8, 8)`` is not the point inside the work space that
+    four decimals would show); an array rounded to four decimals, or in full
+    with ``exact`` (``Graded.exact_inputs``, for a function whose arrays sit on
+    a boundary); a dict of arrays by its size.
+    """
     parts = []
     for a in args:
         if isinstance(a, dict):
             parts.append(f"{{{len(a)} entries}}" if len(a) > 3 or any(
                 hasattr(v, "shape") for v in a.values()) else repr(a))
-        elif isinstance(a, str):
+        elif isinstance(a, (str, bool)) or a is None:
             parts.append(repr(a))
         elif isinstance(a, Symbol):
             parts.append(a.name)
+        elif _is_number(a):
+            parts.append(exact_number(a))
+        elif exact:
+            try:
+                parts.append(_exact_array(a))
+            except (TypeError, ValueError):
+                parts.append(short(a, limit=90))
         else:
             parts.append(short(a, limit=90))
     return f"{name}({', '.join(parts)})"
+
+
+def _shown_call(g, args) -> str:
+    """:func:`describe_args` as ``g`` asks (in full where its spec says ``exact_inputs``)."""
+    return describe_args(g.name, args, exact=getattr(g, "exact_inputs", False))
 
 
 def _judge(g, c) -> Outcome:
@@ -294,7 +335,7 @@ def _mistake_lines(g, named, failing) -> list:
         else:
             which = "the failing case" if len(failing) == 1 else f"{len(cases)} of the {len(failing)} failing cases"
             example = ": " if len(cases) == 1 else ", e.g. "
-            lines.append(f"known mistake: {m.hint} ({which}{example}{describe_args(g.name, cases[0].args)})")
+            lines.append(f"known mistake: {m.hint} ({which}{example}{_shown_call(g, cases[0].args)})")
     return lines
 
 
@@ -319,11 +360,11 @@ def _case_lines(g, cases, max_shown: int, cache=None):
         # one cause for every case (not defined, a crash while loading): say it once
         c = failing[0]
         return [f"no case got an answer: {reasons.pop()}",
-                f"- for example: {describe_args(g.name, c.args)}, expected {_expected(g, c)}"], []
+                f"- for example: {_shown_call(g, c.args)}, expected {_expected(g, c)}"], []
     named = match_mistakes(g, failing, cache)
     lines = _mistake_lines(g, named, failing)
     for c in failing[:max_shown]:
-        lines.append(f"- input: {describe_args(g.name, c.args)}")
+        lines.append(f"- input: {_shown_call(g, c.args)}")
         ctx = g.context(c.args) if g.context is not None else ""
         if ctx:
             lines.append("  " + ctx.rstrip("\n"))

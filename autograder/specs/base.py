@@ -240,6 +240,11 @@ class Graded:
         arguments) and stay allowed, each with the reason.
         ``tests/autograder/test_shortcuts.py`` finds every such function
         itself and asks that each is in ``off_limits`` or here.
+    exact_inputs : bool, optional
+        Show a failing case's array inputs in full in the feedback, not
+        rounded to four decimals (numbers are always shown in full): for a
+        function whose array inputs sit on a boundary, where rounding would
+        show another case (see ``scoring.describe_args``).
     """
 
     name: str
@@ -258,6 +263,7 @@ class Graded:
     max_elements: int | None = None
     expected_text: Callable | None = None
     allowed_equivalents: dict = field(default_factory=dict)
+    exact_inputs: bool = False
 
     def __post_init__(self):
         if self.compare_with is None and self.expected is None:

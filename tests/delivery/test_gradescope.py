@@ -106,7 +106,7 @@ def test_public_tests_never_show_a_hidden_input(alice):
             assert describe_args(g.name, args) not in shown
         assert "hidden" not in shown
     # the failing public input is shown, and the hidden test (after publishing) shows hidden ones
-    assert "rot_z(1.5708)" in outputs["rot_z (public cases)"]
+    assert "rot_z(1.5707963267948966)" in outputs["rot_z (public cases)"]     # π/2, as graded
     assert describe_args("rot_z", cases["rot_z"][2]) in outputs["rot_z (hidden cases)"]
     visible = report.gradescope(alice, hidden_visibility="visible")
     for t in visible["tests"][1::2]:
