@@ -249,6 +249,22 @@ def to_cartesian(v):
     assert "to_cartesian([1, 0, 0, 0])" in lines[1]
 
 
+def test_the_text_and_html_reports_show_every_mistake_named():
+    from autograder import html, report
+    from autograder.results import Report
+
+    both = OVERWRITES_T.replace("t = -R @ T[:3, 3]", "t = -T[:3, 3]")
+    result = in_process("ex01", "invert_transform", both)
+    rep = Report(path="ex01_both.py", exercise="ex01", score=result.score, max_score=result.max_score,
+                 tests=[result])
+    hints = [x for x in result.output.splitlines() if x.startswith("known mistake:")]
+    assert len(hints) == 2
+    text, page = report.text(rep), html.render([rep])
+    for hint in hints:
+        assert hint in text
+        assert html._esc(hint) in page
+
+
 def test_a_single_mistake_that_explains_everything_is_named_alone():
     source = '''
 def to_cartesian(v):
