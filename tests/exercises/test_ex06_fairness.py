@@ -434,3 +434,13 @@ def test_float32_at_the_cozmo_limits_passes(name):
     for args in cases:
         expected = g.expected_value(args)
         assert g.compare(args, expected, _f32(np.float32(expected))).ok, args
+
+
+def test_the_intro_states_the_course_s_one_rule_and_what_the_judge_allows():
+    md = [c.source for c in nbformat.read(ROOT / "solutions" / "06_cozmo_calliope_ik.ipynb", 4).cells
+          if c.cell_type == "markdown"]
+    assert not any("don't call them" in m.lower() for m in md)
+    assert "CPU budget of 10 s" in md[0] and "so may your own experiments" in md[0]
+    assert "modulo $2\\pi$" in md[0] and "10^{-6}" in md[0]      # −π for π, and float32 at a limit
+    assert any("±150°**, both ends" in m for m in md)
+    assert public.LIMIT_TOL == 1e-6

@@ -236,3 +236,12 @@ def test_the_gimbal_lock_rule_the_text_states():
         assert np.allclose(matrix_from_rpy(wrong, sign * math.pi / 2, 0.0), R) == (sign > 0)
     assert math.isclose(math.atan2(matrix_from_rpy(0.7, -math.pi / 2, 0.2)[0, 1],
                                    matrix_from_rpy(0.7, -math.pi / 2, 0.2)[1, 1]), -(0.7 + 0.2))
+
+
+def test_the_intro_states_the_course_s_one_rule_for_top_level_calls():
+    import nbformat
+    md = [c.source for c in nbformat.read(SOLUTION, 4).cells if c.cell_type == "markdown"]
+    assert not any("don't call them" in m for m in md)
+    assert "CPU budget of 10 s" in md[0] and "so may your own experiments" in md[0]
+    pictures = [m for m in md if m.startswith("### Picture")]
+    assert pictures and all("CPU budget" in m for m in pictures)

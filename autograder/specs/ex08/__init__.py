@@ -9,7 +9,11 @@ Answers that are right in an unusual form are accepted: a rotation vector or an
 orientation error is judged by what it does (its exp map reaches the matrix, and
 ``|ω| <= π``), so either sign at exactly 180° passes; roll-pitch-yaw by the
 matrix it rebuilds (any roll/yaw split at gimbal lock) with pitch in [−π/2, π/2];
-a slerp quaternion q or −q.
+a slerp quaternion q or −q.  The range checks allow ``public.ANGLE_TOL`` (1e-6: float32's π and
+π/2 round above them), and a known mistake is named only where its own answer fails
+(``public.named_where_wrong``).  Public and hidden cases hold round-off identities (R·Rᵀ with a
+trace a hair above 3, R against itself after a round trip, q·q > 1, R₂₀ past ±1), where an
+unclipped acos or asin gives NaN.
 
 The public cases, judges and hints are in ``public.py``; the hidden cases and the wrong versions
 in ``answers.py`` (see ``autograder/specs/README.md``).
