@@ -58,18 +58,27 @@ def test_chain_fk_of_seven_float32_rows_is_inside_the_pose_tolerance():
     assert np.linalg.norm(got[:3, 3] - want[:3, 3]) < 1e-6 * (1 + np.linalg.norm(want[:3, 3]))
 
 
+def _batch(files, out):
+    proc = subprocess.run([sys.executable, "-m", "autograder", *files, "--json", str(out), "--jobs", "2",
+                           "--no-cache", "--quiet"], cwd=ROOT, capture_output=True, text=True, timeout=900)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    report = json.loads(out.read_text())
+    return report if isinstance(report, list) else [report]      # a batch's report: one per file
+
+
 def test_float32_answers_through_the_sandbox(tmp_path):
     files = []
     for exercise in ("ex03", "ex06", "ex08"):
         path = tmp_path / f"{exercise}_float32.py"
         path.write_text(_float32.source(exercise))
         files.append(str(path))
-    out = tmp_path / "out.json"
-    proc = subprocess.run([sys.executable, "-m", "autograder", *files, "--json", str(out), "--jobs", "2",
-                           "--no-cache", "--quiet"], cwd=ROOT, capture_output=True, text=True, timeout=900)
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    report = json.loads(out.read_text())
-    submissions = report if isinstance(report, list) else [report]      # a batch's report: one per file
+    submissions = _batch(files, tmp_path / "out.json")
+    # the grader's own trouble (never a verdict: "it is graded again next time") is graded once more;
+    # seen under load with --jobs 2 (a _DeadlockError importing kinelib in two job threads at once)
+    trouble = [s["submission"] for s in submissions if s["grader_trouble"]]
+    if trouble:
+        again = {s["submission"]: s for s in _batch(trouble, tmp_path / "again.json")}
+        submissions = [again.get(s["submission"], s) for s in submissions]
     assert all(s["score"] == s["max_score"] for s in submissions), [(s["submission"], s["notes"]) for s in submissions]
     graded = [t for s in submissions for t in s["tests"]]
     assert {t["name"] for t in graded} == {n for names in _float32.GRADED.values() for n in names}

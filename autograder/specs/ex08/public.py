@@ -44,15 +44,16 @@ _Q_ROUND_TRIP = (0.5 + _ULP, 0.5, 0.5, 0.5 + _ULP)   # a unit quaternion by roun
 _GIMBAL_DOWN = np.array([[0.0, -math.sin(0.9), -math.cos(0.9)], [0.0, math.cos(0.9), -math.sin(0.9)],
                          [1.0, 0.0, 0.0]])           # pitch −90°, roll + yaw = 0.9: only atan2(−R₁₂, R₁₁) reads it
 _GIMBAL_ROUND_TRIP = _GIMBAL * (1 + 2 * _ULP)       # R₂₀ = −1 − 4e-16: asin(−R₂₀) is past its domain
-# 155° about (−2, 1, 1)/√6: the symmetric part gives the axis up to sign, and its largest column
-# points the wrong way here; only the skew part's sign (sin θ > 0) tells
 
 
 def _wide(axis, angle):
+    """kinelib's Rodrigues (the grader trusts kinelib), for a public matrix."""
     from kinelib.orientation import matrix_from_axis_angle
     return np.asarray(matrix_from_axis_angle(axis, angle), dtype=float)
 
 
+# 155° about (−2, 1, 1)/√6: the symmetric part gives the axis up to sign, and its largest column
+# points the wrong way here; only the skew part's sign (sin θ > 0) tells
 _WIDE_NEG = _wide((-2.0, 1.0, 1.0), math.radians(155))
 
 PUBLIC = {
