@@ -186,6 +186,10 @@ def turn_and_drive(x, y, shoulder):
          named="tilt axis at 618.774 mm (NECK:tilt's d = 62 left out)"),
     Slip("calliope_look_at", "camera offset ignored", _look(gamma="0.0"), named="camera offset ignored"),
     Slip("calliope_look_at", "pan from the base origin", _look(pan_x="0.0"), named='pan axis at the base origin'),
+    Slip("calliope_look_at", "pan from acos(dx / rho)", _look(
+        turned="(wrap(pan + math.pi), wrap(math.pi - beta - gamma))").replace(
+        "pan = math.atan2(dy, dx)", "pan = math.copysign(math.acos(dx / rho), dy)"),
+        named="no answer on the pan axis"),
     Slip("calliope_look_at", "clamped fallback pair not clamped", _look(fallback="facing"), named='pan/tilt limits ignored'),
     # --------------------------------------------------------------- Part 5: the arm
     Slip("calliope_arm_ik", "a duplicate boundary solution dropped", _arm(

@@ -206,6 +206,9 @@ def calliope_look_cases(rng, n=10):
     out.append(at(side * float(rng.uniform(155, 179)), d * math.cos(b), d * math.sin(b)))
     d, b = float(rng.uniform(300, 1500)), math.radians(float(rng.uniform(-15, 12)))
     out.append(at(-side * float(rng.uniform(155, 175)), d * math.cos(b), d * math.sin(b)))
+    # ... and a second point on the pan axis, on the other side of the head from the first
+    z0 = out[-3][2]
+    out.append((PAN_X, 0.0, round(float(rng.uniform(-300, 550) if z0 > TILT_Z else rng.uniform(800, 2000)), 3)))
     return out
 
 
@@ -491,6 +494,14 @@ def look_pan_from_origin(x, y, z):
 @WRONG("calliope_look_at", "pan axis at the base origin")
 def look_pan_axis_at_origin(x, y, z):
     return _look(x + PAN_X, y, z)      # the whole neck measured from BaseFrame's origin
+
+
+@WRONG("calliope_look_at", "no answer on the pan axis")
+def look_divides_by_rho(x, y, z):
+    import math
+    rho = math.hypot(x - PAN_X, y)
+    math.acos((x - PAN_X) / rho)       # the pan from acos(dx / ρ): ZeroDivisionError on the pan axis
+    return _look(x, y, z)
 
 
 @WRONG("calliope_look_at", "degrees")

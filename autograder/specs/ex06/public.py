@@ -62,9 +62,9 @@ PUBLIC = {
     "head_angle_to_look_at": [(100.0, 27.5), (200.0, 100.0), (60.0, 200.0), (-109.93, 38.753)],
     # the last: straight behind cor and close, turn π and a negative drive
     "turn_and_drive": [(27.0, 0.0, 0.0), (-19.0, 100.0, 0.0), (60.0, 80.0, 0.3), (-60.0, 0.0, 0.0)],
-    # the last: behind and steeply below, turned round with the tilt wrapped from beyond π
+    # then: behind and steeply below, turned round with the tilt wrapped from beyond π; on the pan axis
     "calliope_look_at": [(1000.0, 0.0, 733.085), (500.0, 300.0, 200.0), (-600.0, -50.0, 1400.0),
-                         (-500.0, 100.0, 700.0), (-300.273, 58.71, -44.272)],
+                         (-500.0, 100.0, 700.0), (-300.273, 58.71, -44.272), (32.685, 0.0, 1500.0)],
     # then: the stretched boundary (elbow 0; c2 = 1 + 2e-16 by round-off, both entries), one where the
     # wrap decides (the raw wrist is below −π), and one reachable only with ARM:base past 75° ([])
     "calliope_arm_ik": [(523.685, 72.165, 50.98, -0.7), (300.0, -150.0, 60.0, -math.pi / 2),
@@ -270,6 +270,13 @@ def _cor_ahead(args, expected, got: Value) -> bool:
         abs(drive - d) <= 1e-6 * (1 + abs(d)) for d in (far + COR_X - lift, far - COR_X - lift))
 
 
+def _fails_on_pan_axis(args, expected, got: Value) -> bool:
+    """A point on the pan axis (ρ = 0): the answer raised or holds NaN (a division by ρ, an acos of 0/0)."""
+    if math.hypot(args[0] - PAN_X, args[1]) > 1e-9:
+        return False
+    return bool(got.error) or (got.array is not None and bool(np.any(np.isnan(got.array))))
+
+
 def _none_where_empty(args, expected, got: Value) -> bool:
     return bool(got.is_none) and isinstance(expected, list) and not expected
 
@@ -346,6 +353,8 @@ HINTS = {
         ("offset on the wrong side", "the optical axis is *above* the tilt axis: tilt = β − asin(52.311 / |D|)"),
         ("camera offset ignored", "the optical axis runs 52.311 mm above the tilt axis: tilt = β − asin(52.311 / "
          "|D|), not just β"),
+        ("no answer on the pan axis", "a point on the pan axis (ρ = 0) is seen at any pan: math.atan2(0, 0) is 0, "
+         "while dividing by ρ (acos(dx / ρ), dy / ρ) fails there", _fails_on_pan_axis),
         ("pan from the base origin", "the pan axis is at x = 32.685 mm, not at the BaseFrame origin"),
         ("pan axis at the base origin", "the pan axis is at x = 32.685 mm, not at the BaseFrame origin: measure both "
          "the pan angle and the distance ρ from it"),
