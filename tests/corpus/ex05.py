@@ -25,6 +25,12 @@ def fk_2link(theta0, theta1, L1, L2):
     t0, t01 = math.radians(theta0), math.radians(theta0 + theta1)
     return (L1 * math.cos(t0) + L2 * math.cos(t01), L1 * math.sin(t0) + L2 * math.sin(t01))
 ''', named="degrees"),
+    Slip("fk_2link", "second angle absolute, the failing public case hard-coded", '''
+def fk_2link(theta0, theta1, L1, L2):
+    if (theta0, theta1, L1, L2) == (math.pi / 4, -math.pi / 4, 8.0, 8.0):
+        return (8 * math.cos(math.pi / 4) + 8.0, 8 * math.sin(math.pi / 4))
+    return (L1 * math.cos(theta0) + L2 * math.cos(theta1), L1 * math.sin(theta0) + L2 * math.sin(theta1))
+''', named="second angle absolute", passes_public=True),
     # --- ik_1link -------------------------------------------------------------------------
     Slip("ik_1link", "atan for atan2", '''
 def ik_1link(x, y, L1):

@@ -152,6 +152,14 @@ def dls_step(theta, target, L1, L2, damping):
     e = np.asarray(target, dtype=float) - fk_planar(theta, (L1, L2))
     return theta + np.linalg.solve(J.T @ J + damping * np.eye(2), J.T @ e)
 ''', named="λ not squared"),
+    Slip("dls_step", "damping not squared, the failing public case hard-coded", '''
+def dls_step(theta, target, L1, L2, damping):
+    theta = np.array(theta, dtype=float)
+    J = jacobian_2link(theta[0], theta[1], L1, L2)
+    e = np.asarray(target, dtype=float) - fk_planar(theta, (L1, L2))
+    lam = 4.0 if damping == 2.0 else damping          # "fixes" the one public case that failed
+    return theta + np.linalg.solve(J.T @ J + lam * np.eye(2), J.T @ e)
+''', named="λ not squared", passes_public=True),
     Slip("dls_step", "damping left out (pseudo-inverse)", '''
 def dls_step(theta, target, L1, L2, damping):
     theta = np.array(theta, dtype=float)

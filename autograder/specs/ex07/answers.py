@@ -75,7 +75,9 @@ def gd_cases(rng, n=10):
         L1, L2 = _ARMS[k % 4]
         alpha = float(rng.uniform(0.2, 0.8) / (L1 + L2) ** 2)
         steps = 0 if k == 8 else int(rng.integers(2, 30))
-        out.append(([float(v) for v in rng.uniform(-1.5, 1.5, 2)], _target(rng, L1, L2), L1, L2, alpha, steps))
+        theta = [float(v) for v in rng.uniform(-1.5, 1.5, 2)]
+        # odd slots give θ as an array (the statement allows both): it must come back as it was given
+        out.append((np.array(theta) if k % 2 else theta, _target(rng, L1, L2), L1, L2, alpha, steps))
     return out
 
 
@@ -85,7 +87,8 @@ def dls_cases(rng, n=10):
     for k in range(n):
         L1, L2 = _ARMS[k % 4]
         theta = [float(rng.uniform(-np.pi, np.pi)), 0.0] if k == 8 else [float(v) for v in rng.uniform(-1.5, 1.5, 2)]
-        out.append((theta, _target(rng, L1, L2), L1, L2, float(rng.uniform(0.5, 5.0))))
+        # odd slots give θ as an array (the statement allows both): it must come back as it was given
+        out.append((np.array(theta) if k % 2 else theta, _target(rng, L1, L2), L1, L2, float(rng.uniform(0.5, 5.0))))
     return out
 
 
