@@ -217,11 +217,12 @@ def dls_step(theta, target, L1, L2, damping):
     Slip("ik_lm", "loose stopping tolerance", lm(tol="1e-4"), named="stopped before converging"),
     Slip("ik_lm", "no restarts", lm(restarts="0"), named="stuck (no restarts?)"),
     Slip("ik_lm", "the first joint's limits for every joint",
-         lm().replace("lo, hi = np.array(limits, dtype=float).T", "lo, hi = limits[0]"), named=None),
+         lm().replace("lo, hi = np.array(limits, dtype=float).T", "lo, hi = limits[0]"),
+         named=None),          # its symptoms (stuck, outside a limit, short) are named, not the misread limits
     Slip("ik_lm", "lambda updates inverted", lm(shrink="lam * 4.0", grow="= max(lam * 0.5, 1e-6)"),
-         named=None),          # crawls and stalls, on limits too: no hint can tell it from a wrong start
+         named="stopped before converging"),   # its hint names the λ updates (stuck on a limit: restart, too)
     Slip("ik_lm", "Jacobian columns summed from the base", lm(jx="np.cumsum(dx)", jy="np.cumsum(dy)"),
-         named=None),          # the answer shows a stalled search, not which part of it is wrong
+         named="stopped before converging"),   # its hint says to check the n-link Jacobian
     Slip("ik_lm", "too few iterations", lm(iters="5"), named="stopped before converging"),
     Slip("ik_lm", "limits in degrees", lm().replace("lo, hi = np.array(limits, dtype=float).T",
                                                     "lo, hi = np.radians(np.array(limits, dtype=float).T)"),
