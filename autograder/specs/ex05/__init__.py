@@ -12,7 +12,7 @@ hole with L1 > L2 or L2 > L1, at the base); ``ik_3link`` returns every (θ0, θ1
 IK answers are judged by what they do: the forward kinematics of each answer must reach the
 target, the set of branches must be complete and in order.  No particular angle is required
 where several are right, and the feedback's "expected:" line says so (``text_branches``,
-``text_closest``).  Each stated rule has a hidden case and a known mistake.
+``text_closest``).  Each stated rule has a public case, at least two hidden ones and a known mistake.
 
 The public cases, judges and hints are in ``public.py``; the expected values, the hidden cases, the
 wrong versions and the pictures in ``answers.py`` (see ``autograder/specs/README.md``).
