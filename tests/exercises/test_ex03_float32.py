@@ -73,12 +73,7 @@ def test_float32_answers_through_the_sandbox(tmp_path):
         path.write_text(_float32.source(exercise))
         files.append(str(path))
     submissions = _batch(files, tmp_path / "out.json")
-    # the grader's own trouble (never a verdict: "it is graded again next time") is graded once more;
-    # seen under load with --jobs 2 (a _DeadlockError importing kinelib in two job threads at once)
-    trouble = [s["submission"] for s in submissions if s["grader_trouble"]]
-    if trouble:
-        again = {s["submission"]: s for s in _batch(trouble, tmp_path / "again.json")}
-        submissions = [again.get(s["submission"], s) for s in submissions]
+    assert not [s["notes"] for s in submissions if s["grader_trouble"]]   # the grader's own trouble is a bug
     assert all(s["score"] == s["max_score"] for s in submissions), [(s["submission"], s["notes"]) for s in submissions]
     graded = [t for s in submissions for t in s["tests"]]
     assert {t["name"] for t in graded} == {n for names in _float32.GRADED.values() for n in names}
