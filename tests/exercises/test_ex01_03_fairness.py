@@ -316,6 +316,49 @@ def test_ex02_wrong_answer_shows_the_values_substituted():
     assert f"your answer is {short(np.array([[xw], [yw]]))}" in r.output
 
 
+def _line(output: str, head: str) -> str:
+    return next(line.strip()[len(head):] for line in output.splitlines() if line.strip().startswith(head))
+
+
+def test_ex02_expected_and_received_show_the_same_points_in_the_same_shape():
+    """Issue 20, 6(c): "expected" showed one point's value while "received" showed every point's."""
+    import ast
+
+    def wrong(theta0, theta1, L1, L2):
+        return sp.Matrix([L1 * sp.cos(theta0) + L2 * sp.cos(theta1), L1 * sp.sin(theta0) + L2 * sp.sin(theta1)])
+    r = grade("ex02", {"fk_2link_sym": wrong}, public_only=True)["fk_2link_sym"]
+    g = specs.load("ex02").function("fk_2link_sym")
+    points = g.points_at(g.public[0])
+    expected = np.array(ast.literal_eval(_line(r.output, "expected: ")), dtype=float)
+    received = np.array(ast.literal_eval(_line(r.output, "received: ")), dtype=float)
+    assert expected.shape == received.shape == (len(points), 2, 1)
+    # at every point, the right tip and the wrong one, computed here by hand (to the 4 decimals shown)
+    for k, p in enumerate(points):
+        t0, t1, L1, L2 = (p[n] for n in ("theta0", "theta1", "L1", "L2"))
+        right = [L1 * math.cos(t0) + L2 * math.cos(t0 + t1), L1 * math.sin(t0) + L2 * math.sin(t0 + t1)]
+        slip = [L1 * math.cos(t0) + L2 * math.cos(t1), L1 * math.sin(t0) + L2 * math.sin(t1)]
+        assert np.allclose(expected[k].ravel(), right, atol=1e-4), k
+        assert np.allclose(received[k].ravel(), slip, atol=1e-4), k
+
+
+def test_ex02_a_row_is_not_the_column_asked_for():
+    def row(theta0, theta1, L1, L2):
+        return sp.Matrix([[L1 * sp.cos(theta0) + L2 * sp.cos(theta0 + theta1),
+                           L1 * sp.sin(theta0) + L2 * sp.sin(theta0 + theta1)]])
+    r = grade("ex02", {"fk_2link_sym": row})["fk_2link_sym"]
+    assert r.passed == 0 and r.public_passed == 0 and r.mistake == "row instead of column"
+    assert "2x1" in r.output
+
+
+def test_ex02_the_cotangent_sign_slip_is_not_told_its_rotation_is_transposed():
+    def cot_sign(dx, dy, theta):
+        k = sp.cot(theta / 2)
+        return sp.Matrix([(dx + dy * k) / 2, (dy - dx * k) / 2])
+    r = grade("ex02", {"rotation_center_sym": cot_sign})["rotation_center_sym"]
+    assert r.score == 0 and r.mistake == "cotangent sign"
+    assert "transposed rotation" not in (r.mistakes or [r.mistake])
+
+
 def test_ex02_math_cos_on_a_symbol_gets_the_sympy_hint():
     def with_math(px, py, theta):
         c, s = math.cos(theta), math.sin(theta)
