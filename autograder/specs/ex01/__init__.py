@@ -2,7 +2,7 @@
 
 The contract (docs/exercises.md, docs/conventions.md): 4x4 numpy arrays (nested lists accepted), radians,
 active right-handed rotations, ``rotate_about(p, θ) = Translate(p)·RotZ(θ)·Translate(−p)``,
-``to_cartesian`` divides by w and raises ``ValueError`` at w == 0,
+``to_cartesian`` divides by w and raises ``ValueError`` at w == 0 (only there: a tiny non-zero w is a point),
 ``invert_transform`` is the rigid inverse.
 
 The public cases, judges and hints are in ``public.py``; the hidden cases, the wrong versions and

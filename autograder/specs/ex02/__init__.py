@@ -14,9 +14,10 @@ a sympy Matrix in those symbols:
 Graded by numeric equivalence: the sandbox substitutes random points (``points_at``) into the
 returned expression (``subs``, never ``eval``/``sympify`` of a string) and returns the numbers; the
 grader compares them with kinelib's numeric reference at the same points (seeded by the symbols'
-names).  The hidden case of each function uses symbols with other names, drawn from the seed, so an
-answer built from the notebook's own global symbols instead of the arguments fails there, and the
-points change with the seed.  Known mistakes are genuine sympy functions (the tests paste
+names).  Each function has two public cases, the notebook's own symbols and symbols of other names, and
+three hidden ones in names drawn from the seed, so an answer built from the notebook's own global symbols
+instead of the arguments fails the second public case and every hidden one, and the points change with
+the seed.  The shape is judged at every point (a 1x2 row is not the 2x1 column asked for).  Known mistakes are genuine sympy functions (the tests paste
 them into a submission); the grader recognises them by evaluating them at the same points
 (``detect``), or by what they raise: ``math.cos`` / ``np.cos`` on a symbol (the hint: use
 ``sympy.cos``), and symbols left over once the arguments' are substituted (an answer in the

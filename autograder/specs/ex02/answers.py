@@ -7,8 +7,8 @@ reference (or the task's formula) at each of the case's points (``public.POINTS_
 version is a genuine sympy function, one slip from the answer, registered under its graded
 function and its mistake's name (the hint is in ``public.py``) as its numbers at the case's points
 (``WrongVersions(points_at=...)``); it is self-contained within this file (sympy imported inside),
-so that the tests paste it into a submission (``base.wrong_source``).  The hidden case of each
-function uses symbols with other names, drawn from the seed.
+so that the tests paste it into a submission (``base.wrong_source``).  The hidden cases of each
+function use symbols with other names, drawn from the seed.
 """
 
 from __future__ import annotations

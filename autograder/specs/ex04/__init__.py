@@ -17,8 +17,9 @@ The contract (the exercise notebook ``solutions/04_cozmo_forward_kinematics.ipyn
 References are kinelib's Cozmo model (cozmo-tools' frames, ``reference/robots.md``) and the SDK
 formulas in ``kinelib.robots``; the model ``kinelib.robots.cozmo`` itself is off limits in this
 exercise (its ``transform`` would do the whole job), the building blocks (``dh_matrix``, ``rot_z``,
-...) are not.  No two cases of a function expect the same value, so an answer that ignores its
-input passes at most one.
+...) are not.  No two cases of a function expect the same value (but lift_angle's ends, public and
+hidden, since "both ends included" needs hidden cases too), so an answer that ignores its input passes
+at most one case, or two at the ends, and ``scoring.ignores_input`` gives it no credit either way.
 
 The limits, public cases, detectors and hints are in ``public.py``; the expected values, the hidden
 cases and the wrong versions in ``answers.py`` (see ``autograder/specs/README.md``).
