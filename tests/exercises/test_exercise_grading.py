@@ -33,7 +33,9 @@ def kinegrade(paths, out: Path, *extra) -> list[dict]:
     """Grade ``paths`` in one batch; the parsed JSON reports, in order."""
     cmd = [sys.executable, "-m", "autograder", *map(str, paths), "--json", str(out), "--jobs", "2",
            "--no-cache", "--quiet", *extra]
-    proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=600)
+    # a time limit that follows the batch: every named mistake is a submission (257 of them, a few CPU
+    # seconds each in the sandbox), so a fixed 600 s ran out on a shared machine as the mistakes grew
+    proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=max(600, 6 * len(paths)))
     assert proc.returncode == 0, proc.stderr[-2000:]
     data = json.loads(out.read_text())
     return data if isinstance(data, list) else [data]
