@@ -37,7 +37,8 @@ def test_a_function_that_calls_a_failing_one_is_told_to_fix_that_first(tmp_path)
                     "    return np.array([[c, s, 0, 0], [-s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])\n")
     (report,), _ = _grade(tmp_path, solution_source("ex01") + slides_rot_z)
     tests = {t["name"]: t for t in report["tests"]}
-    assert tests["rot_z"]["score"] == 0
+    # the transposed rotation is right only at theta = +-pi (sin = 0): every other case fails
+    assert tests["rot_z"]["score"] < tests["rot_z"]["max_score"] / 2
     assert "it calls your rot_z, which fails its own test" in tests["rotate_about"]["output"]
     assert "it calls" not in tests["rot_z"]["output"]
     assert "it calls" not in tests["translate"]["output"]
@@ -238,7 +239,7 @@ def test_a_boundary_input_is_shown_as_the_very_case_that_failed():
 
     def no_clip(x, y, L1, L2):       # c2 past 1 by rounding: math.sqrt raises
         c2 = (x * x + y * y - L1 * L1 - L2 * L2) / (2 * L1 * L2)
-        if c2 > 1 or c2 < -1 - 1e-9:
+        if c2 > 1 or c2 < -1:
             return []
         s2 = math.sqrt(1 - c2 * c2)
         return [(math.atan2(y, x) - math.atan2(L2 * s, L1 + L2 * c2), math.atan2(s, c2)) for s in (s2, -s2)]
