@@ -32,9 +32,10 @@ SIM = os.path.join(REPO, "..", "shared", "tools", "gradescope-sim.sh")
 SUBMISSIONS = os.path.join(REPO, "submissions")
 VISIBILITIES = {"visible", "after_published", "after_due_date", "hidden"}
 #: What the normal grader gives submissions/ex01_alice.py: translate, rot_x, rot_y and to_cartesian right (5);
-#: rot_z transposed (0); rotate_about right only at θ = π, where the transpose changes nothing (1 of 10: 0.2);
-#: invert_transform's transpose right only on the pure rotation (1 of 10: 0.2).
-ALICE_SCORE = 5.4
+#: rot_z transposed, right only at θ = ±π, where the transpose changes nothing (2 of 12: 0.17);
+#: rotate_about right only at θ = π (1 of 10: 0.2); invert_transform's transpose right only on the
+#: pure rotation (1 of 11: 0.18).  ex01 version 9.
+ALICE_SCORE = 5.55
 
 
 def _alice() -> results.Report:
