@@ -48,7 +48,7 @@ __all__ = [
     "Spec", "Graded", "Mistake", "Outcome", "Value", "Raised", "Symbol",
     "WrongVersions", "FromWrong", "join_mistakes", "wrong_source", "numbers_at_points", "random_rotation",
     "random_pose", "compare_allclose", "compare_pose", "same_allclose", "wrap_angle", "short",
-    "compare_symbolic", "symbolic_expected_text", "numeric_function_on_symbol", "FLOAT_ON_SYMBOL",
+    "compare_symbolic", "numeric_function_on_symbol", "FLOAT_ON_SYMBOL",
     "GENERAL_INVERSES", "general_inverses",
 ]
 
@@ -631,16 +631,6 @@ def compare_symbolic(points_at: Callable) -> Callable:
                                       f"symbols, your answer is {short(a)}, the right value {short(e)}")
         return outcome
     return compare
-
-
-def symbolic_expected_text(points_at: Callable) -> Callable:
-    """``expected_text`` for a symbolic answer: the first point substituted and the reference's value there."""
-    def text(args, expected) -> str:
-        points = points_at(args)
-        exp = np.asarray(expected, dtype=float)
-        return (f"at {len(points)} points, the first {_point_text(points[0])}: {short(exp[0])}"
-                if len(points) and len(exp) else short(expected))
-    return text
 
 
 def numbers_at_points(fn, points_at: Callable) -> Callable:
