@@ -5,7 +5,8 @@ numbers, on ``(N,)`` arrays and on sympy symbols alike; Denavit-Hartenberg
 matrices in the tree-friendly form of Tekkotsu and cozmo-tools; kinematic
 trees with named frames; the course's robots; drawings; orientation (axis-angle,
 roll-pitch-yaw, quaternions, slerp, the orientation error) in :mod:`kinelib.orientation`;
-and, in :mod:`kinelib.ik`, inverse kinematics.
+twists, SE(3)'s exponential and FK by the product of exponentials in :mod:`kinelib.screws`;
+URDF files read into trees by :mod:`kinelib.urdf`; and, in :mod:`kinelib.ik`, inverse kinematics.
 
 Examples
 --------
@@ -33,8 +34,8 @@ __version__ = "0.1.0"
 
 
 def __getattr__(name):
-    # kinelib.ik and kinelib.display load on first use: they are not needed to import kinelib
-    if name in ("ik", "display", "workspace"):
+    # kinelib.ik, kinelib.display and the others load on first use: they are not needed to import kinelib
+    if name in ("ik", "display", "workspace", "screws", "urdf"):
         import importlib
 
         return importlib.import_module(f".{name}", __name__)

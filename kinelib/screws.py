@@ -239,7 +239,7 @@ def matrix_exp6(V, theta=1.0):
     Lynch & Park Proposition 3.25 (their ``MatrixExp6``).  With ``w = ωθ``,
     ``u = vθ``, ``φ = |w|`` and ``K = [w]×``::
 
-        R = I + (sin φ / φ) K + ((1 − cos φ) / φ²) K²          (Rodrigues, lecture 6)
+        R = I + (sin φ / φ) K + ((1 − cos φ) / φ²) K²          (Rodrigues, lecture 6 (orientation))
         p = (I + ((1 − cos φ) / φ²) K + ((φ − sin φ) / φ³) K²) u
 
     which for a unit ω is the book's ``(Iθ + (1 − cos θ)[ω] + (θ − sin θ)[ω]²) v``;
@@ -275,17 +275,24 @@ def matrix_exp6(V, theta=1.0):
     if batch and np.ndim(theta) and len(theta) != len(a):
         raise ValueError(f"V and theta batches disagree in length: {len(a)} vs {len(theta)}")
     t = np.asarray(theta, dtype=float)[..., None]
-    w, u = a[:, :3] * t, a[:, 3:] * t
-    w, u = np.broadcast_arrays(w, u)
-    phi = np.linalg.norm(w, axis=-1)
+    w, u = np.broadcast_arrays(a[:, :3] * t, a[:, 3:] * t)
+    out = _exp6(w, u)
+    return out if (batch or np.ndim(theta)) else out[0]
+
+
+def _exp6(w, u):
+    """``exp`` of the twists ``(w, u)`` (each (m, 3), θ already in), unchecked: an (m, 4, 4) stack."""
+    phi = np.sqrt(np.einsum("ni,ni->n", w, w))
     A, B, C = _sin_over(phi)
-    K = skew(w)
+    K = np.zeros((len(w), 3, 3))
+    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -w[:, 2], w[:, 1], -w[:, 0]
+    K[:, 1, 0], K[:, 2, 0], K[:, 2, 1] = w[:, 2], -w[:, 1], w[:, 0]
     K2 = K @ K
     out = np.zeros((len(w), 4, 4))
     out[:, :3, :3] = np.eye(3) + A[:, None, None] * K + B[:, None, None] * K2
     out[:, :3, 3] = u + np.einsum("nij,nj->ni", B[:, None, None] * K + C[:, None, None] * K2, u)
     out[:, 3, 3] = 1.0
-    return out if (batch or np.ndim(theta)) else out[0]
+    return out
 
 
 def _exp6_symbolic(V, theta):
@@ -321,8 +328,13 @@ def _rigid(T, name="T"):
         raise ValueError(f"{name} must have shape (4, 4) or (N, 4, 4), got {A.shape}{hint}")
     if not np.all(np.isfinite(A)):
         raise ValueError(f"{name} must be finite (it holds NaN or inf)")
-    check_rotation(A, f"the rotation block of {name}")
-    if not np.allclose(A[..., 3, :], [0.0, 0.0, 0.0, 1.0], atol=1e-9, rtol=0):
+    R = A[..., :3, :3]
+    det = (R[..., 0, 0] * (R[..., 1, 1] * R[..., 2, 2] - R[..., 1, 2] * R[..., 2, 1])
+           - R[..., 0, 1] * (R[..., 1, 0] * R[..., 2, 2] - R[..., 1, 2] * R[..., 2, 0])
+           + R[..., 0, 2] * (R[..., 1, 0] * R[..., 2, 1] - R[..., 1, 1] * R[..., 2, 0]))
+    if np.abs(R @ np.swapaxes(R, -1, -2) - np.eye(3)).max() > 1e-6 or np.any(det < 0):
+        check_rotation(A, f"the rotation block of {name}")  # says what is wrong
+    if np.abs(A[..., 3, :] - [0.0, 0.0, 0.0, 1.0]).max() > 1e-9:
         raise ValueError(f"{name} is not a rigid transform: its bottom row must be [0, 0, 0, 1]")
     return (A if A.ndim == 3 else A[None]), A.ndim == 3
 
@@ -332,7 +344,7 @@ def matrix_log6(T):
 
     Lynch & Park §3.3.3.2 (their ``MatrixLog6``, which returns ``[S]θ``; this returns
     the 6-vector, ``se3_hat`` of it is the book's matrix).  The rotation part is
-    lecture 6's logarithm (:func:`kinelib.orientation.rotation_log`, ``|ωθ| <= π``,
+    the logarithm of lecture 6 (orientation) (:func:`kinelib.orientation.rotation_log`, ``|ωθ| <= π``,
     accurate near 0 and near π); with ``w = ωθ``, ``φ = |w|``, ``K = [w]×``::
 
         vθ = (I − ½ K + ((1 − (φ/2) cot(φ/2)) / φ²) K²) p
@@ -488,15 +500,20 @@ def _poe(M, screws, q, body):
     sizes = {len(v) for v in values if np.ndim(v)}
     if len(sizes) > 1:
         raise ValueError(f"joint value batches disagree in length: {sorted(sizes)}")
-    T = A[0]
-    exps = [matrix_exp6(s, v) for s, v in zip(S, values)]
+    n, N = len(S), (sizes.pop() if sizes else None)
+    Q = np.empty((n, N or 1))
+    for i, v in enumerate(values):
+        Q[i] = v
+    E = _exp6((S[:, None, :3] * Q[:, :, None]).reshape(-1, 3),
+              (S[:, None, 3:] * Q[:, :, None]).reshape(-1, 3)).reshape(n, N or 1, 4, 4)
+    T = np.broadcast_to(A[0], (N or 1, 4, 4))
     if body:
-        for E in exps:
-            T = T @ E
+        for E_i in E:
+            T = T @ E_i
     else:
-        for E in exps[::-1]:
-            T = E @ T
-    return T + 0.0
+        for E_i in E[::-1]:
+            T = E_i @ T
+    return (T if N is not None else T[0]) + 0.0
 
 
 def fk_space(M, screws, q):
