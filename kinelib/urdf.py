@@ -229,9 +229,13 @@ def read_urdf(source, *, units="mm", name=None) -> KinematicTree:
     Frames: one per URDF link (its name), one per movable joint (its name, the key
     of its value in ``q``), and ``"<joint>[1]"`` where a placement needs a second
     DH row; see the module docstring for how and why.  Joint limits become the
-    tree's limits (a continuous joint has none and is marked ``continuous``); a
-    mimic joint follows its leader (``q = multiplier · q_leader``, its offset
-    becomes the joint's ``q_offset``).
+    tree's limits (a continuous joint has none and is marked ``continuous``; a
+    ``<limit>`` without ``lower`` or ``upper`` gives 0 there, as the
+    specification says; a revolute or prismatic joint without ``<limit>``, which
+    the specification does not allow, is read as unlimited); a mimic joint
+    follows its leader (``q = multiplier · q_leader``, its offset becomes the
+    joint's ``q_offset``; a prismatic joint mimicking a revolute one, or the
+    other way round, has its multiplier converted to mm per rad or rad per mm).
 
     Parameters
     ----------
@@ -385,6 +389,8 @@ def _add_joint(tree, reader, joint_name, joint, kind, parent, child):
     if mimic is not None:
         follows = mimic.get("joint")
         gain = reader.number(mimic, "multiplier", f"{where} <mimic>", 1.0)
+        if follows in tree and reader.units == "mm":  # m per rad, rad per m: mm per rad, rad per mm
+            gain *= (1000.0 if kind == "prismatic" else 1.0) / (1000.0 if tree[follows].kind == "prismatic" else 1.0)
         q_offset = reader.number(mimic, "offset", f"{where} <mimic>", 0.0, length=kind == "prismatic")
         limits = None  # the tree takes a follower's limits from its leader
     try:

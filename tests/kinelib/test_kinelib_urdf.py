@@ -237,6 +237,16 @@ class TestUnits:
             <mimic joint="s" multiplier="2" offset="0.005"/></joint></robot>""")
         np.testing.assert_allclose(tree.position("c", {"s": 10.0}), [25.0, 0, 0], atol=1e-12)
 
+    def test_a_mimic_across_kinds_converts_its_multiplier(self):
+        # a slide of 0.01 m per radian of the leader: 10 mm per rad
+        tree = read_urdf("""<robot name="t"><link name="a"/><link name="b"/><link name="c"/>
+          <joint name="r" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint>
+          <joint name="s" type="prismatic"><parent link="a"/><child link="c"/><axis xyz="1 0 0"/>
+            <mimic joint="r" multiplier="0.01"/></joint></robot>""")
+        np.testing.assert_allclose(tree.position("c", {"r": 2.0}), [20.0, 0, 0], atol=1e-12)
+        metres = read_urdf(DATA / "skew_axes.urdf", units="m")
+        assert metres["j5"].gain == -0.5
+
     def test_bad_units(self):
         with pytest.raises(ValueError, match="units must be 'mm'"):
             read_urdf(DATA / "ur5_robot.urdf", units="cm")
