@@ -205,6 +205,29 @@ class TestCalliope:
             np.testing.assert_allclose(jacobian(ours, frame, q), jacobian(theirs, frame, q), atol=1e-9)
 
 
+# ----------------------------------------------------------------------------- the UR5 URDF against UR's DH table
+
+# Universal Robots' published standard DH table of the UR5 (mm, rad; "Parameters for calculations of kinematics
+# and dynamics"), retyped: d1 = 89.159 as in the URDF (kinelib.dh.UR5_STANDARD_DH has 89.459, Robotics
+# Toolbox's value; 0.3 mm higher).
+UR5_PUBLISHED = [(89.159, 0, 0, np.pi / 2), (0, 0, -425.0, 0), (0, 0, -392.25, 0), (109.15, 0, 0, np.pi / 2),
+                 (94.65, 0, 0, -np.pi / 2), (82.3, 0, 0, 0)]
+
+
+def test_ur5_urdf_is_urs_dh_table():
+    # ur_description's "base" frame is UR's DH base, its "tool0" the DH tool frame: equal for every q (to the
+    # URDF's π/2, written 1.57079632679)
+    from kinelib import chain_fk, standard_to_tree
+
+    ur5 = read_urdf(DATA / "ur5_robot.urdf")
+    names = ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint",
+             "wrist_3_joint"]
+    q = np.random.default_rng(RNG_SEED).uniform(-np.pi, np.pi, (30, 6))
+    rows = standard_to_tree(UR5_PUBLISHED)
+    np.testing.assert_allclose(ur5.transform("tool0", "base", dict(zip(names, q.T))),
+                               chain_fk(rows, [*q.T, np.zeros(30)]), atol=1e-7)
+
+
 # ----------------------------------------------------------------------------- units
 
 
