@@ -36,7 +36,13 @@ joint becomes a few frames, all exact:
 3. when that constant transform is not one DH row, one fixed frame between
    them, named ``"<joint>[1]"`` (every rigid transform is at most two DH rows:
    the first reaches the target's z axis, the second turns about it and slides
-   along it).
+   along it);
+4. when an axis is nearly but not exactly parallel to its parent's z axis
+   (0 < angle < 1e-3 rad), a fixed frame ``"<joint>[0]"`` turned by
+   ``RotX(π/2)`` before the joint frame, so that no common normal is found far
+   away with long numbers that cancel (the same for a fixed joint's frames,
+   then numbered from 1).  Axes within 1e-12 rad of parallel are taken as
+   parallel (an error of at most 1e-9 mm per metre).
 
 A fixed joint is steps 2 and 3 only.  The trees' routes multiply constant
 frames together once (:class:`~kinelib.tree.Route`), so the extra frames cost
@@ -94,6 +100,11 @@ SUPPORTED_JOINTS = ("revolute", "continuous", "prismatic", "fixed")
 
 _UNITS = {"mm": Decimal(1000), "m": Decimal(1)}
 _TOL = 1e-12
+#: Lines closer than this to parallel (sin of their angle) are taken as parallel: an error of at most 1e-9 mm per m.
+_PARALLEL = 1e-12
+#: Below this sin of their angle (and above _PARALLEL) a line is reached round a tilted frame, see _rows_to_line.
+_STEEP = 1e-3
+_TILT = (0.0, 0.0, 0.0, math.pi / 2)
 
 
 class _Reader:
@@ -146,16 +157,15 @@ def _dh_to_line(c, u):
     Lynch & Park §C.1); when they are parallel, the normal through the line's point
     c, and the frame's origin is at c's height.
     """
-    n = np.cross([0.0, 0.0, 1.0], u)
-    sin_alpha = float(np.linalg.norm(n))
-    if sin_alpha > 1e-9:
-        x = n / sin_alpha
-        b = float(u[2])                             # e_z · u
-        d_, e = -float(c[2]), -float(u @ c)         # e_z · w0, u · w0 with w0 = −c
-        den = 1.0 - b * b
+    sin_alpha = math.hypot(u[0], u[1])                 # |e_z × u|
+    if sin_alpha > _PARALLEL:
+        x = np.array([-u[1], u[0], 0.0]) / sin_alpha    # e_z × u, normalised
+        b = float(u[2])                                 # e_z · u
+        d_, e = -float(c[2]), -float(u @ c)             # e_z · w0 and u · w0, with w0 = −c
+        den = sin_alpha * sin_alpha                     # 1 − b², without its cancellation
         t, s = (b * e - d_) / den, (e - b * d_) / den
         foot = c + s * u
-        r = float((foot - t * np.array([0.0, 0.0, 1.0])) @ x)
+        r = float(foot[:2] @ x[:2])
         return t, math.atan2(x[1], x[0]), r, math.atan2(sin_alpha, b)
     alpha = 0.0 if u[2] > 0 else math.pi
     rho = math.hypot(c[0], c[1])
@@ -163,20 +173,44 @@ def _dh_to_line(c, u):
     return float(c[2]), theta, rho, alpha
 
 
+def _rows_to_line(c, u, reader):
+    """DH rows whose last frame has its z axis on the line ``c + s·u``: one row, or two round a tilted frame.
+
+    When the line is nearly but not quite parallel to z (0 < sin α < 1e-3), the common
+    normal's foot is far away and one row would be long numbers that cancel; the
+    row ``RotX(π/2)`` first makes the line nearly perpendicular, which is well
+    conditioned.
+    """
+    rows = []
+    if _PARALLEL < math.hypot(u[0], u[1]) < _STEEP:
+        rows.append(_TILT)
+        R = dh_matrix(*_TILT)[:3, :3]
+        c, u = R.T @ c, R.T @ u
+    rows.append(_tidy_row(_dh_to_line(c, u), reader))
+    return rows
+
+
+def _product(rows):
+    T = np.eye(4)
+    for row in rows:
+        T = T @ dh_matrix(*row)
+    return T
+
+
 def _dh_rows(T, reader):
-    """``T`` as one or two DH rows, each ``(d, θ, r, α)``: the first reaches T's z axis, the second turns and slides."""
-    first = _tidy_row(_dh_to_line(T[:3, 3], T[:3, 2]), reader)
-    K = dh_matrix(*first)
-    rest = np.linalg.solve(K, T)                 # RotZ(θ)·TransZ(d), by construction
+    """``T`` as DH rows ``(d, θ, r, α)``: those reaching T's z axis, then, unless it is nothing, a turn and slide."""
+    rows = _rows_to_line(T[:3, 3], T[:3, 2], reader)
+    rest = np.linalg.solve(_product(rows), T)         # RotZ(θ)·TransZ(d), by construction
     theta, d = math.atan2(rest[1, 0], rest[0, 0]), float(rest[2, 3])
+    last = rows[-1]
     if abs(theta) < _TOL and abs(d) < _TOL * max(1.0, abs(T[:3, 3]).max()):
-        rows = [first]
-    elif abs(first[2]) < _TOL and abs(first[3]) < _TOL:  # RotZ·TransZ twice: one row
-        rows = [_tidy_row((first[0] + d, first[1] + theta, 0.0, 0.0), reader)]
+        pass
+    elif abs(last[2]) < _TOL and abs(last[3]) < _TOL:  # RotZ·TransZ twice: one row
+        rows[-1] = _tidy_row((last[0] + d, last[1] + theta, 0.0, 0.0), reader)
     else:
-        rows = [first, _tidy_row((d, theta, 0.0, 0.0), reader)]
-    check = np.linalg.multi_dot([dh_matrix(*row) for row in rows] + [np.eye(4)])
-    assert np.allclose(check, T, atol=1e-9 * max(1.0, np.abs(T).max())), "DH decomposition failed"
+        rows.append(_tidy_row((d, theta, 0.0, 0.0), reader))
+    if not np.allclose(_product(rows), T, rtol=0, atol=1e-8 * max(1.0, np.abs(T).max())):
+        raise RuntimeError(f"kinelib.urdf could not write the transform {T.tolist()} as DH rows: please report it")
     return rows
 
 
@@ -227,8 +261,8 @@ def read_urdf(source, *, units="mm", name=None) -> KinematicTree:
     """A :class:`~kinelib.tree.KinematicTree` of the robot in a URDF file (or URDF text).
 
     Frames: one per URDF link (its name), one per movable joint (its name, the key
-    of its value in ``q``), and ``"<joint>[1]"`` where a placement needs a second
-    DH row; see the module docstring for how and why.  Joint limits become the
+    of its value in ``q``), and ``"<joint>[k]"`` where a placement needs more than
+    one DH row; see the module docstring for how and why.  Joint limits become the
     tree's limits (a continuous joint has none and is marked ``continuous``; a
     ``<limit>`` without ``lower`` or ``upper`` gives 0 there, as the
     specification says; a revolute or prismatic joint without ``<limit>``, which
@@ -373,7 +407,8 @@ def _add_joint(tree, reader, joint_name, joint, kind, parent, child):
     if norm < 1e-12:
         raise ValueError(f"{where} <axis xyz=\"0 0 0\">: a joint's axis must not be the zero vector")
     u = O[:3, :3] @ (axis / norm)
-    row = _tidy_row(_dh_to_line(O[:3, 3], u / np.linalg.norm(u)), reader)
+    rows = _rows_to_line(O[:3, 3], u / np.linalg.norm(u), reader)
+    *before, row = rows
     limits, continuous = None, kind == "continuous"
     limit = joint.find("limit")
     if limit is not None and not continuous:
@@ -393,20 +428,26 @@ def _add_joint(tree, reader, joint_name, joint, kind, parent, child):
             gain *= (1000.0 if kind == "prismatic" else 1.0) / (1000.0 if tree[follows].kind == "prismatic" else 1.0)
         q_offset = reader.number(mimic, "offset", f"{where} <mimic>", 0.0, length=kind == "prismatic")
         limits = None  # the tree takes a follower's limits from its leader
+    for frame, tilt in zip([f"{joint_name}[0]"], before):  # a tilted frame before a nearly vertical axis
+        if frame in tree:
+            raise ValueError(f"{where}: kinelib's frame {frame!r} already exists (a link or joint of that name): "
+                             f"rename it")
+        tree.add_frame(frame, parent, d=tilt[0], theta=tilt[1], r=tilt[2], alpha=tilt[3],
+                       description=f"placement of {joint_name!r}, part 0")
+        parent = frame
     try:
         tree.add_frame(joint_name, parent, "prismatic" if kind == "prismatic" else "revolute",
                        d=row[0], theta=row[1], r=row[2], alpha=row[3], limits=limits, follows=follows,
                        gain=gain, q_offset=q_offset, continuous=continuous, description=f"URDF {kind} joint")
     except ValueError as err:
         raise ValueError(f"{where}: {err}") from None
+    rest = np.linalg.solve(_product(rows), O)
     if child == joint_name:  # the joint's frame is the link's, if the URDF's link frame is where it is
-        rest = np.linalg.solve(dh_matrix(*row), O)
         if not np.allclose(rest, np.eye(4), atol=1e-9):
             raise ValueError(f"{where} and its child link share the name {child!r}, but the link's frame is not "
                              f"the joint frame kinelib makes: rename one of them")
         return
-    _add_fixed(tree, reader, joint_name, joint_name, child, np.linalg.solve(dh_matrix(*row), O),
-               f"URDF link below joint {joint_name!r}")
+    _add_fixed(tree, reader, joint_name, joint_name, child, rest, f"URDF link below joint {joint_name!r}")
 
 
 def _add_fixed(tree, reader, joint_name, parent, child, T, description):
@@ -417,5 +458,6 @@ def _add_fixed(tree, reader, joint_name, parent, child, T, description):
             raise ValueError(f"<joint name=\"{joint_name}\">: kinelib's frame {frame!r} already exists "
                              f"(a link or joint of that name): rename it")
         tree.add_frame(frame, parent, d=row[0], theta=row[1], r=row[2], alpha=row[3],
-                       description=description if frame == child else f"placement of {joint_name!r}, part 1")
+                       description=description if frame == child else f"placement of {joint_name!r}, part "
+                                                                      f"{frame.rsplit('[', 1)[-1][:-1]}")
         parent = frame

@@ -291,6 +291,57 @@ class TestByHand:
             turn[:3, :3] = matrix_from_axis_angle(axis, q)
             np.testing.assert_allclose(tree.to_base("b", {"j": q}), origin @ turn, atol=1e-9)
 
+    def test_random_robots_against_the_urdf_formula(self):
+        # 40 random trees, every joint kind, axes exactly along ±z and ±x, a hair off z (the tilted frame's
+        # case), and anywhere: every link's pose is the URDF's own product origin · motion, written out here
+        rng = np.random.default_rng(RNG_SEED)
+        special = [(0, 0, 1), (0, 0, -1), (1, 0, 0), (-1, 0, 0), (1e-7, 0, 1), (0, -3e-4, 1), (2e-13, 0, -1)]
+        for trial in range(40):
+            n = int(rng.integers(1, 7))
+            joints, parents, kinds = [], [], []
+            for i in range(1, n + 1):
+                parent = int(rng.integers(0, i))
+                kind = str(rng.choice(["revolute", "continuous", "prismatic", "fixed"]))
+                axis = special[int(rng.integers(len(special)))] if rng.random() < 0.5 else tuple(rng.normal(size=3))
+                xyz = tuple(rng.uniform(-0.3, 0.3, 3)) if rng.random() < 0.8 else (0.0, 0.0, 0.0)
+                rpy = tuple(rng.uniform(-np.pi, np.pi, 3)) if rng.random() < 0.6 else (0.0, 0.0, 0.0)
+                joints.append((kind, parent, np.array(axis, float), xyz, rpy))
+            text = [f'<robot name="r{trial}">'] + [f'<link name="L{i}"/>' for i in range(n + 1)]
+            for i, (kind, parent, axis, xyz, rpy) in enumerate(joints, start=1):
+                text.append(f'<joint name="j{i}" type="{kind}"><parent link="L{parent}"/><child link="L{i}"/>'
+                            f'<origin xyz="{" ".join(map(repr, map(float, xyz)))}" '
+                            f'rpy="{" ".join(map(repr, map(float, rpy)))}"/>'
+                            f'<axis xyz="{" ".join(map(repr, map(float, axis)))}"/>'
+                            f'<limit lower="-10" upper="10"/></joint>')
+            tree = read_urdf("".join(text) + "</robot>")
+            for _ in range(3):
+                q = {f"j{i}": float(rng.uniform(-0.2, 0.2) if kind == "prismatic" else rng.uniform(-np.pi, np.pi))
+                     for i, (kind, *_) in enumerate(joints, start=1) if kind != "fixed"}
+                poses = {0: np.eye(4)}
+                for i, (kind, parent, axis, xyz, rpy) in enumerate(joints, start=1):
+                    origin = np.eye(4)
+                    origin[:3, :3] = (rot_z(rpy[2]) @ rot_y(rpy[1]) @ rot_x(rpy[0]))[:3, :3]
+                    origin[:3, 3] = xyz
+                    motion = np.eye(4)
+                    if kind in ("revolute", "continuous"):
+                        motion[:3, :3] = matrix_from_axis_angle(axis, q[f"j{i}"])
+                    elif kind == "prismatic":
+                        motion[:3, 3] = axis / np.linalg.norm(axis) * q[f"j{i}"]
+                    poses[i] = poses[parent] @ origin @ motion
+                q_mm = {name: v * 1000 if tree[name].kind == "prismatic" else v for name, v in q.items()}
+                for i in range(1, n + 1):
+                    expected = poses[i].copy()
+                    expected[:3, 3] *= 1000
+                    np.testing.assert_allclose(tree.to_base(f"L{i}", q_mm), expected, rtol=0, atol=5e-8,
+                                               err_msg=f"trial {trial}, link L{i}: {joints[i - 1]}")
+
+    def test_a_nearly_vertical_axis_goes_round_a_tilted_frame(self):
+        tree = read_urdf(one_joint('<origin xyz="0.1 0.2 0"/><axis xyz="0.00001 0 1"/><limit lower="-4" upper="4"/>'))
+        assert tree.frames[:3] == ["a", "j[0]", "j"]
+        assert max(abs(tree["j"].d), abs(tree["j"].r)) < 1000   # no far-away common normal
+        exact = read_urdf(one_joint('<origin xyz="0.1 0.2 0"/><axis xyz="0 0 1"/><limit lower="-4" upper="4"/>'))
+        assert "j[0]" not in exact
+
     def test_the_default_axis_is_x(self):
         tree = read_urdf(one_joint('<limit lower="-1" upper="1"/>'))
         np.testing.assert_allclose(tree.to_base("b", {"j": 0.5}), rot_x(0.5), atol=1e-12)
