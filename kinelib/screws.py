@@ -23,6 +23,9 @@ The continuation of the SO(3) exponential of lecture 6 (orientation),
   ``Bᵢ = [Ad_M⁻¹] Sᵢ`` (:func:`body_from_space`).  :func:`screws_from_tree`
   and :func:`screws_from_dh` read ``M`` and the ``Sᵢ`` off a kinelib tree or a
   DH chain, so the course's robots run through both.
+- the **space and body Jacobians** (:func:`jacobian_space`, :func:`jacobian_body`,
+  §5.1): the joints' screw axes where the arm is now, as twists (ω, v) in the
+  base frame and in the tool frame.
 
 Three kinds of input, as in the rest of kinelib (:mod:`kinelib._backend`):
 numbers give ``(4, 4)`` / ``(6,)`` / ``(6, 6)`` arrays, batches ``(N, 6)``
@@ -56,7 +59,8 @@ from .orientation import _skew_symbolic, _symbols_in, _vectors, check_rotation, 
 
 __all__ = [
     "twist_from_axis", "se3_hat", "se3_vee", "matrix_exp6", "matrix_log6", "adjoint",
-    "fk_space", "fk_body", "body_from_space", "space_from_body", "screws_from_tree", "screws_from_dh",
+    "fk_space", "fk_body", "body_from_space", "space_from_body", "jacobian_space", "jacobian_body",
+    "screws_from_tree", "screws_from_dh",
 ]
 
 #: Below this rotation angle (rad) the exponential and logarithm use their Taylor series (no 0/0).
@@ -617,6 +621,106 @@ def _move_screws(M, screws, inverse):
         T = np.eye(4)
         T[:3, :3], T[:3, 3] = R.T, -R.T @ p
     return S @ adjoint(T).T + 0.0
+
+
+def _jacobian(screws, q, body):
+    S, symbolic = _screw_list(screws, np.eye(4))
+    values = _joint_values(q, len(S))
+    n = len(S)
+    sign = -1 if body else 1
+    order = range(n - 1, -1, -1) if body else range(n)
+    if symbolic or is_symbolic(*values):
+        sp = _sympy()
+        cols, T = [None] * n, sp.eye(4)
+        for i in order:
+            s_i = sp.Matrix(list(sp.Matrix(S[i]).applyfunc(exact)))
+            cols[i] = adjoint(T) * s_i
+            T = T * _exp6_symbolic(list(s_i), sign * values[i])
+        return sp.Matrix.hstack(*cols) if cols else sp.zeros(6, 0)
+    sizes = {len(v) for v in values if np.ndim(v)}
+    if len(sizes) > 1:
+        raise ValueError(f"joint value batches disagree in length: {sorted(sizes)}")
+    N = sizes.pop() if sizes else None
+    Q = np.empty((n, N or 1))
+    for i, v in enumerate(values):
+        Q[i] = sign * np.asarray(v, dtype=float)
+    E = _exp6((S[:, None, :3] * Q[:, :, None]).reshape(-1, 3),
+              (S[:, None, 3:] * Q[:, :, None]).reshape(-1, 3)).reshape(n, N or 1, 4, 4)
+    J = np.zeros((N or 1, 6, n))
+    T = np.broadcast_to(np.eye(4), (N or 1, 4, 4))
+    for i in order:
+        J[:, :, i] = np.einsum("nij,j->ni", _adjoint_stack(T), S[i])
+        T = T @ E[i]
+    return (J if N is not None else J[0]) + 0.0
+
+
+def _adjoint_stack(T):
+    """``[Ad_T]`` of an (N, 4, 4) stack of rigid transforms the code made itself (unchecked)."""
+    R, p = T[:, :3, :3], T[:, :3, 3]
+    out = np.zeros((len(T), 6, 6))
+    out[:, :3, :3] = out[:, 3:, 3:] = R
+    out[:, 3:, :3] = skew(p) @ R if len(T) > 1 else skew(p[0]) @ R
+    return out
+
+
+def jacobian_space(screws, q):
+    """The space Jacobian ``J_s(θ)``: column i is joint i's screw axis where the arm is now, in the base frame.
+
+    Lynch & Park §5.1.1, eq. (5.11) (their ``JacobianSpace``)::
+
+        J_s1 = S₁,    J_si = [Ad_(e^[S₁]θ₁ ··· e^[Sᵢ₋₁]θᵢ₋₁)] Sᵢ
+
+    so that the tool's spatial twist is ``V_s = J_s(θ) θ̇`` (ω, then the velocity of
+    the body point at the base frame's origin).  kinelib's geometric Jacobian
+    (:func:`kinelib.ik.jacobian`) is the same motion seen at the tool's origin p,
+    rows (v, ω): ``v_p = v_s + ω × p``.
+
+    Parameters
+    ----------
+    screws : (n, 6) array of space-frame screw axes (ω, v), or sympy 6-vectors
+    q : n joint values (numbers, (N,) arrays or sympy expressions), or an (N, n) array
+
+    Returns
+    -------
+    (6, n) or (N, 6, n) array, or a sympy Matrix
+
+    Examples
+    --------
+    >>> S = [[0, 0, 1, 0, 0, 0], [0, 0, 1, 0, -10, 0]]      # a planar 2R arm, links 10 and 5
+    >>> np.round(jacobian_space(S, [np.pi / 2, 0]), 9) + 0.0
+    array([[ 0.,  0.],
+           [ 0.,  0.],
+           [ 1.,  1.],
+           [ 0., 10.],
+           [ 0.,  0.],
+           [ 0.,  0.]])
+    """
+    return _jacobian(screws, q, body=False)
+
+
+def jacobian_body(screws, q):
+    """The body Jacobian ``J_b(θ)``: column i is joint i's screw axis where the arm is now, in the tool frame.
+
+    Lynch & Park §5.1.2, eq. (5.18) (their ``JacobianBody``), from body-frame screw
+    axes ``Bᵢ`` (:func:`body_from_space`)::
+
+        J_bn = Bₙ,    J_bi = [Ad_(e^−[Bₙ]θₙ ··· e^−[Bᵢ₊₁]θᵢ₊₁)] Bᵢ
+
+    so that the tool's body twist is ``V_b = J_b(θ) θ̇``; ``J_b = [Ad_T⁻¹] J_s``.
+
+    Examples
+    --------
+    >>> M = [[1, 0, 0, 15], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]
+    >>> B = body_from_space(M, [[0, 0, 1, 0, 0, 0], [0, 0, 1, 0, -10, 0]])
+    >>> np.round(jacobian_body(B, [0, 0]), 9) + 0.0                   # at the tool: v = (0, 15) and (0, 5)
+    array([[ 0.,  0.],
+           [ 0.,  0.],
+           [ 1.,  1.],
+           [ 0.,  0.],
+           [15.,  5.],
+           [ 0.,  0.]])
+    """
+    return _jacobian(screws, q, body=True)
 
 
 # ----------------------------------------------------------------------------- from kinelib's robots

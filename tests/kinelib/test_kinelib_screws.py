@@ -4,8 +4,9 @@ exponentials (Lynch & Park, *Modern Robotics*, 2017, ch. 3.3 and 4).
 Sources of truth, by group: a matrix exponential summed here as a power series (scaling and squaring,
 no kinelib); round trips (exp∘log, log∘exp, near θ = 0 and θ = π); the adjoint's defining identities;
 hand-computed twists and motions; kinelib's own DH and tree FK (an independent route: DH products and
-routes, no exponentials) on Calliope, Cozmo, the Puma 560 and the UR5; and Lynch & Park's UR5 example of
-§4.1.3, retyped with its printed numbers."""
+routes, no exponentials) on Calliope, Cozmo, the Puma 560 and the UR5; Lynch & Park's UR5 example of
+§4.1.3, retyped with its printed numbers; and, for the Jacobians, central differences of the FK and kinelib's
+geometric Jacobian (kinelib.ik.jacobian)."""
 
 import math
 
@@ -16,8 +17,10 @@ import sympy
 from kinelib import KinematicTree, chain_fk, invert_transform, rot_x, rot_z, standard_to_tree, translate
 from kinelib.dh import PUMA560_STANDARD_DH, UR5_STANDARD_DH
 from kinelib.robots import calliope, cozmo
-from kinelib.screws import (adjoint, body_from_space, fk_body, fk_space, matrix_exp6, matrix_log6, screws_from_dh,
-                            screws_from_tree, se3_hat, se3_vee, space_from_body, twist_from_axis)
+from kinelib.ik import chain_joints, jacobian
+from kinelib.screws import (adjoint, body_from_space, fk_body, fk_space, jacobian_body, jacobian_space, matrix_exp6,
+                            matrix_log6, screws_from_dh, screws_from_tree, se3_hat, se3_vee, space_from_body,
+                            twist_from_axis)
 
 RNG_SEED = 19
 
@@ -358,6 +361,8 @@ def _tree_from_rows(name, rows):
 def _random_q(rng, tree, n):
     out = {}
     for joint in tree.joints:
+        if tree[joint].kind not in ("revolute", "prismatic"):  # Cozmo's world pose: not on any arm's chain
+            continue
         lo, hi = tree[joint].limits or (-np.pi, np.pi)
         if tree[joint].continuous:
             lo, hi = -10.0, 10.0
@@ -432,6 +437,10 @@ class TestAgainstDHAndTrees:
         assert S.shape == (0, 6) and joints == []
         np.testing.assert_allclose(fk_space(M, S, []), calliope().to_base("axle"))
 
+    def test_unknown_frame(self):
+        with pytest.raises(KeyError, match="GripperFrame"):
+            screws_from_tree(calliope(), "Gripperframe")
+
 
 class TestProductOfExponentials:
     def test_space_and_body_forms_agree(self):
@@ -492,3 +501,70 @@ class TestProductOfExponentials:
             screws_from_dh([(0, 0, 0, 0), (1, 2, 3)])
         with pytest.raises(TypeError, match="twist_from_axis"):
             screws_from_dh([(sympy.Symbol("d"), 0, 0, 0)])
+
+
+# ----------------------------------------------------------------------------- the space and body Jacobians
+
+
+class TestJacobians:
+    def test_space_jacobian_is_the_derivative_of_fk(self):
+        # V_s = (dT/dθᵢ) T⁻¹ by central differences of fk_space (Lynch & Park eq. (5.4))
+        rng = np.random.default_rng(RNG_SEED)
+        M, S = random_rigid(rng), np.concatenate([random_screws(rng, 4), random_screws(rng, 1, revolute=False)])
+        for _ in range(5):
+            q = rng.uniform(-3, 3, 5)
+            J = jacobian_space(S, q)
+            T_inv = invert_transform(fk_space(M, S, q))
+            for i in range(5):
+                h = np.zeros(5)
+                h[i] = 1e-6
+                dT = (fk_space(M, S, q + h) - fk_space(M, S, q - h)) / 2e-6
+                np.testing.assert_allclose(se3_vee(dT @ T_inv), J[:, i], atol=1e-5)
+
+    def test_body_jacobian_is_the_space_one_in_the_tool_frame(self):
+        rng = np.random.default_rng(RNG_SEED)
+        q = rng.uniform(-3, 3, (10, 6))
+        B = body_from_space(LP_UR5_M, LP_UR5_S)
+        T = fk_space(LP_UR5_M, LP_UR5_S, q)
+        np.testing.assert_allclose(jacobian_body(B, q), adjoint(invert_transform(T)) @ jacobian_space(LP_UR5_S, q),
+                                   atol=1e-9)
+
+    @pytest.mark.parametrize("robot, frame", [(calliope, "GripperFrame"), (calliope, "LeftFingerFrame"),
+                                              (cozmo, "lift_attach")])
+    def test_agrees_with_kinelibs_geometric_jacobian(self, robot, frame):
+        # kinelib.ik.jacobian is the same motion at the tool's origin p, rows (v, ω): v_p = v_s + ω × p
+        tree = robot()
+        M, S, joints = screws_from_tree(tree, frame)
+        rng = np.random.default_rng(RNG_SEED)
+        q = _random_q(rng, tree, 8)
+        Js = jacobian_space(S, [q[name] for name in joints])
+        p = fk_space(M, S, [q[name] for name in joints])[:, :3, 3]
+        w, v = Js[:, :3], Js[:, 3:]
+        geometric = np.concatenate([v + np.cross(w, p[:, :, None], axis=1), w], axis=1)
+        expected = jacobian(tree, frame, q)
+        leaders = list(dict.fromkeys(joints))   # a follower's column is summed into its leader's
+        summed = np.stack([geometric[:, :, [k for k, name in enumerate(joints) if name == leader]].sum(-1)
+                           for leader in leaders], -1)
+        order = [leaders.index(name) for name in chain_joints(tree, frame)]
+        np.testing.assert_allclose(summed[:, :, order], expected, atol=1e-9)
+        assert len(leaders) == len(order)
+
+    def test_single_batch_and_symbols(self):
+        q = np.random.default_rng(RNG_SEED).uniform(-3, 3, (4, 6))
+        stack = jacobian_space(LP_UR5_S, q)
+        assert stack.shape == (4, 6, 6)
+        np.testing.assert_allclose(stack[2], jacobian_space(LP_UR5_S, q[2]), atol=1e-12)
+        t = sympy.symbols("t1:4")
+        Js = jacobian_space(LP_3R_S.astype(int).tolist(), list(t))
+        values = dict(zip(t, [0.2, -0.5, 1.1]))
+        np.testing.assert_allclose(np.array(Js.subs(values), dtype=float), jacobian_space(LP_3R_S, [0.2, -0.5, 1.1]),
+                                   atol=1e-12)
+        Jb = jacobian_body(body_from_space(LP_3R_M, LP_3R_S).astype(int).tolist(), list(t))
+        np.testing.assert_allclose(np.array(Jb.subs(values), dtype=float),
+                                   jacobian_body(body_from_space(LP_3R_M, LP_3R_S), [0.2, -0.5, 1.1]), atol=1e-12)
+
+    def test_bad_input(self):
+        with pytest.raises(ValueError, match="3 screws, 2 values"):
+            jacobian_space(LP_3R_S, [0, 0])
+        with pytest.raises(ValueError, match="Slist.T"):
+            jacobian_body(LP_3R_S.T, [0, 0, 0])
