@@ -81,6 +81,7 @@ from __future__ import annotations
 
 import math
 import os
+import warnings
 import xml.etree.ElementTree as ET
 from decimal import Decimal, InvalidOperation
 
@@ -262,7 +263,11 @@ def read_urdf(source, *, units="mm", name=None) -> KinematicTree:
 
     Frames: one per URDF link (its name), one per movable joint (its name, the key
     of its value in ``q``), and ``"<joint>[k]"`` where a placement needs more than
-    one DH row; see the module docstring for how and why.  Joint limits become the
+    one DH row; see the module docstring for how and why.  URDF keeps links and
+    joints apart, kinelib's frames share one namespace: a link named like a movable
+    joint (ANYmal names each drive's output joint after the drive's link) gets the
+    frame ``"<link> (link)"``, with a ``UserWarning``; the tree's attribute
+    ``urdf_links`` maps every URDF link to its frame.  Joint limits become the
     tree's limits (a continuous joint has none and is marked ``continuous``; a
     ``<limit>`` without ``lower`` or ``upper`` gives 0 there, as the
     specification says; a revolute or prismatic joint without ``<limit>``, which
@@ -288,8 +293,8 @@ def read_urdf(source, *, units="mm", name=None) -> KinematicTree:
     ValueError
         Naming the element: an unsupported joint type (floating, planar), a link
         with two parents, a loop or several roots, unknown links, a zero axis,
-        ``lower > upper``, a bad number, a name used for a joint and a different
-        link, a DOCTYPE or entity, a file over :data:`MAX_BYTES`, unexpanded xacro.
+        ``lower > upper``, a bad number, a mimic of an unknown or fixed joint, a
+        DOCTYPE or entity, a file over :data:`MAX_BYTES`, unexpanded xacro.
 
     Examples
     --------
@@ -356,19 +361,40 @@ def read_urdf(source, *, units="mm", name=None) -> KinematicTree:
         parent_of[child] = (joint_name, ends["parent"])
         joints[joint_name] = (joint, kind, ends["parent"], child)
 
+    if not links:
+        raise ValueError(f"{label} has no <link>: there is no robot to read (a wrapper that includes others?)")
     roots = [link_name for link_name in links if link_name not in parent_of]
     if not roots:
         raise ValueError(f"{label}: every link has a parent, so the joints form a loop: a URDF is a tree")
     if len(roots) > 1:
         raise ValueError(f"{label}: links {', '.join(map(repr, roots))} have no parent: a URDF has one root link "
                          f"(join the others to it, or remove them)")
-    for joint_name in joints:
-        if joint_name in links and parent_of.get(joint_name, (None,))[0] != joint_name:
-            raise ValueError(f"<joint name=\"{joint_name}\"> has the name of a different link: kinelib's frames "
-                             f"share one namespace (rename the joint or the link)")
+    for joint_name, (joint, *_) in joints.items():
+        mimic = joint.find("mimic")
+        if mimic is not None and mimic.get("joint") not in joints:
+            raise ValueError(f"<joint name=\"{joint_name}\"> mimics {mimic.get('joint')!r}, but there is no joint "
+                             f"of that name in {label}")
+    # kinelib's frames share one namespace: a link named like a movable joint (ANYmal's drives, whose output
+    # joint has the drive link's name) gets the frame "<link> (link)"; tree.urdf_links says which
+    movable = {j for j, (_, kind, _, _) in joints.items() if kind != "fixed"}
+    frame_of = {}
+    for link_name in links:
+        frame = link_name
+        while frame in movable or (frame != link_name and (frame in links or frame in joints)):
+            frame = f"{frame} (link)" if frame == link_name else frame + "'"
+        frame_of[link_name] = frame
+    renamed = {link: frame for link, frame in frame_of.items() if frame != link}
+    if renamed:
+        warnings.warn(f"{label}: {len(renamed)} link(s) share their name with a joint, whose frame keeps it (the "
+                      f"name of its value in q); their frames are "
+                      f"{', '.join(f'{frame!r}' for frame in list(renamed.values())[:4])}"
+                      f"{', ...' if len(renamed) > 4 else ''} (tree.urdf_links maps every link to its frame)",
+                      UserWarning, stacklevel=2)
 
     tree = KinematicTree(name or root.get("name") or "robot", source=f"URDF {label}"[:200])
-    tree.add_frame(roots[0], description="URDF root link")
+    tree.urdf_links = frame_of
+    tree.add_frame(frame_of[roots[0]], description="URDF root link")
+    joints = {j: (joint, kind, frame_of[parent], frame_of[child]) for j, (joint, kind, parent, child) in joints.items()}
     def leader(joint_name):
         mimic = joints[joint_name][0].find("mimic")
         return None if mimic is None else mimic.get("joint")
@@ -386,7 +412,7 @@ def read_urdf(source, *, units="mm", name=None) -> KinematicTree:
             stuck = [j for j in later if joints[j][2] in tree]
             if stuck:
                 raise ValueError(f"<joint name=\"{stuck[0]}\"> mimics {leader(stuck[0])!r}, which is not a "
-                                 f"joint of the tree that it can follow")
+                                 f"movable joint that it can follow")
             break
         remaining = later
     unreached = [link_name for link_name in links if link_name not in tree]
@@ -442,11 +468,6 @@ def _add_joint(tree, reader, joint_name, joint, kind, parent, child):
     except ValueError as err:
         raise ValueError(f"{where}: {err}") from None
     rest = np.linalg.solve(_product(rows), O)
-    if child == joint_name:  # the joint's frame is the link's, if the URDF's link frame is where it is
-        if not np.allclose(rest, np.eye(4), atol=1e-9):
-            raise ValueError(f"{where} and its child link share the name {child!r}, but the link's frame is not "
-                             f"the joint frame kinelib makes: rename one of them")
-        return
     _add_fixed(tree, reader, joint_name, joint_name, child, rest, f"URDF link below joint {joint_name!r}")
 
 

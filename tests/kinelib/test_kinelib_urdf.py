@@ -426,12 +426,13 @@ class TestRefusals:
          r"<joint name=\"j\"> <origin>: xyz=\"0 0 one\" holds 'one'"),
         (_robot(_joint("j", "a", "b", "fixed", '<origin rpy="0 0"/>'), ("a", "b")), "must be 3 numbers"),
         (_robot(_joint("j", "a", "b", "fixed", '<origin xyz="0 0 inf"/>'), ("a", "b")), "finite"),
-        (_robot(_joint("j", "a", "b", "revolute", '<mimic joint="nobody"/>'), ("a", "b")), "mimics 'nobody'"),
+        (_robot(_joint("j", "a", "b", "revolute", '<mimic joint="nobody"/>'), ("a", "b")),
+         "mimics 'nobody', but there is no joint of that name"),
+        ('<robot name="empty"></robot>', "has no <link>"),
         (_robot(_joint("j", "a", "b") + _joint("k", "a", "c", "revolute", '<mimic joint="j"/>')),
-         "mimics 'j', which is not a joint"),
+         "mimics 'j', which is not a movable joint"),
         (_robot(_joint("j", "a", "b") + _joint("j", "a", "c")), "two joints are named 'j'"),
         (_robot("", links=("a", "a")), "two links are named 'a'"),
-        (_robot(_joint("j", "a", "b") + _joint("b", "a", "c")), "has the name of a different link"),
         ('<robot name="t"><link name="a"/><link/></robot>', "a <link> has no name"),
         ("<model/>", "top element must be <robot>, not <model>"),
         ("<robot><link name='a'>", "not well-formed XML"),
@@ -445,12 +446,19 @@ class TestRefusals:
         with pytest.raises(ValueError, match=words):
             read_urdf(text)
 
-    def test_a_joint_sharing_its_childs_name_only_where_the_frames_coincide(self):
-        same = read_urdf(_robot(_joint("b", "a", "b", "revolute", '<axis xyz="0 0 1"/><origin xyz="0 0 1"/>'),
-                                ("a", "b")))
-        assert same.frames == ["a", "b"]
-        with pytest.raises(ValueError, match="share the name 'b'"):
-            read_urdf(_robot(_joint("b", "a", "b", "revolute", '<axis xyz="0 1 0"/>'), ("a", "b")))
+    def test_a_link_named_like_a_joint_is_renamed_with_a_warning(self):
+        # ANYmal's pattern: the drive's link LF_HAA, its output joint LF_HAA, the joint's child LF_HIP
+        text = _robot(_joint("mount", "a", "b") + _joint("b", "b", "c", "revolute",
+                                                           '<axis xyz="1 0 0"/><origin xyz="0.1 0 0"/>'))
+        with pytest.warns(UserWarning, match=r"1 link\(s\) share their name with a joint.*'b \(link\)'"):
+            tree = read_urdf(text)
+        assert tree.urdf_links == {"a": "a", "b": "b (link)", "c": "c"}
+        assert tree.joints == ["b"] and tree.parent("b") == "b (link)"
+        np.testing.assert_allclose(tree.to_base("c", {"b": 0.5}), translate(100, 0, 0) @ rot_x(0.5), atol=1e-12)
+
+    def test_urdf_links_is_the_identity_without_clashes(self):
+        tree = read_urdf(DATA / "ur5_robot.urdf")
+        assert all(link == frame for link, frame in tree.urdf_links.items()) and len(tree.urdf_links) == 11
 
     def test_size_limit(self, tmp_path, monkeypatch):
         path = tmp_path / "big.urdf"
