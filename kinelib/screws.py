@@ -252,7 +252,8 @@ def matrix_exp6(V, theta=1.0):
 
     Parameters
     ----------
-    V : a twist, 6 numbers (ω, v) or an (N, 6) array, or sympy expressions
+    V : a twist, 6 numbers (ω, v) or an (N, 6) array, or sympy expressions; a 4x4 se(3)
+        matrix ``[V]`` (or an (N, 4, 4) stack) is read through :func:`se3_vee`
     theta : float, (N,) array or sympy expression; default 1 (then ``V`` is the
         exponential coordinates Sθ themselves, as :func:`matrix_log6` returns them)
 

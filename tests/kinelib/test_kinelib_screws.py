@@ -170,6 +170,12 @@ class TestExponential:
     def test_pure_translation(self):
         np.testing.assert_allclose(matrix_exp6([0, 0, 0, 3, -4, 5], 2.0), translate(6, -8, 10), atol=0)
 
+    def test_takes_the_se3_matrix_too(self):
+        V = twist_from_axis([0, 1, 1], [5, 0, 0], pitch=2.0)
+        np.testing.assert_allclose(matrix_exp6(se3_hat(V), 0.4), matrix_exp6(V, 0.4), atol=0)
+        with pytest.raises(ValueError, match="not in se\\(3\\)"):
+            matrix_exp6(rot_z(0.2), 1.0)
+
     def test_revolute_joint_is_rotation_about_a_line(self):
         # a turn θ about z through q is Translate(q)·RotZ(θ)·Translate(−q)
         q = np.array([120.0, -35.0, 8.0])
