@@ -333,6 +333,12 @@ def _rigid(T, name="T"):
         raise ValueError(f"{name} must have shape (4, 4) or (N, 4, 4), got {A.shape}{hint}")
     if not np.all(np.isfinite(A)):
         raise ValueError(f"{name} must be finite (it holds NaN or inf)")
+    if A.ndim == 2:  # one matrix: the same checks, cheaper
+        R = A[:3, :3]
+        if (np.abs(R @ R.T - np.eye(3)).max() > 1e-6 or np.linalg.det(R) < 0
+                or np.abs(A[3] - [0.0, 0.0, 0.0, 1.0]).max() > 1e-9):
+            return _rigid(A[None], name)[0], False  # the stack's checks say what is wrong
+        return A[None], False
     R = A[..., :3, :3]
     det = (R[..., 0, 0] * (R[..., 1, 1] * R[..., 2, 2] - R[..., 1, 2] * R[..., 2, 1])
            - R[..., 0, 1] * (R[..., 1, 0] * R[..., 2, 2] - R[..., 1, 2] * R[..., 2, 0])
@@ -511,14 +517,17 @@ def _poe(M, screws, q, body):
         Q[i] = v
     E = _exp6((S[:, None, :3] * Q[:, :, None]).reshape(-1, 3),
               (S[:, None, 3:] * Q[:, :, None]).reshape(-1, 3)).reshape(n, N or 1, 4, 4)
-    T = np.broadcast_to(A[0], (N or 1, 4, 4))
+    if N is None:  # one configuration: 4x4 products
+        E, T = E[:, 0], A[0]
+    else:
+        T = np.broadcast_to(A[0], (N, 4, 4))
     if body:
         for E_i in E:
             T = T @ E_i
     else:
         for E_i in E[::-1]:
             T = E_i @ T
-    return (T if N is not None else T[0]) + 0.0
+    return T + 0.0
 
 
 def fk_space(M, screws, q):
