@@ -8,7 +8,8 @@ joints.  :func:`read_urdf` reads the kinematic part of one:
   ``<origin xyz=".." rpy=".."/>`` (rpy is roll about x, then pitch about y, then
   yaw about z of the parent's axes, ``R = RotZ(y)·RotY(p)·RotX(r)``, the same as
   :func:`kinelib.orientation.matrix_from_rpy`), their ``<axis xyz=".."/>`` in any
-  direction (default ``1 0 0``, as the specification says), ``<limit lower upper>``
+  direction (default ``1 0 0``, as the specification says; normalised here, so a
+  prismatic joint's value is the distance moved), ``<limit lower upper>``
   and ``<mimic joint multiplier offset>``;
 - everything else is ignored, not refused: meshes and other geometry, inertials,
   materials, transmissions, Gazebo tags.
@@ -255,7 +256,30 @@ def _read_text(source):
         if bad in upper:
             raise ValueError(f"{label} holds {bad.decode()}: read_urdf refuses document types and entities "
                              f"(a URDF needs neither, and entity expansion can blow up a parser)")
+    _no_doctype(data, label)  # the same in any encoding (UTF-16 hides the bytes above), as defusedxml checks
     return data, label
+
+
+class _Refused(Exception):
+    pass
+
+
+def _no_doctype(data, label):
+    """Let expat read ``data`` once and stop at the first document type or entity declaration."""
+    import xml.parsers.expat
+
+    def refuse(*_):
+        raise _Refused
+
+    parser = xml.parsers.expat.ParserCreate()
+    parser.StartDoctypeDeclHandler = parser.EntityDeclHandler = refuse
+    try:
+        parser.Parse(data, True)
+    except _Refused:
+        raise ValueError(f"{label} holds a document type or entity declaration: read_urdf refuses them (a URDF "
+                         f"needs neither, and entity expansion can blow up a parser)") from None
+    except xml.parsers.expat.ExpatError:
+        pass  # ElementTree reports it, with its position
 
 
 def read_urdf(source, *, units="mm", name=None) -> KinematicTree:

@@ -460,6 +460,11 @@ class TestRefusals:
         tree = read_urdf(DATA / "ur5_robot.urdf")
         assert all(link == frame for link, frame in tree.urdf_links.items()) and len(tree.urdf_links) == 11
 
+    def test_a_doctype_in_another_encoding(self):
+        text = '<?xml version="1.0" encoding="UTF-16"?><!DOCTYPE r [<!ENTITY a "b">]><robot name="&a;"/>'
+        with pytest.raises(ValueError, match="document type or entity declaration"):
+            read_urdf(text.encode("utf-16"))
+
     def test_size_limit(self, tmp_path, monkeypatch):
         path = tmp_path / "big.urdf"
         path.write_text(_robot("") + " " * 5000, encoding="utf-8")
