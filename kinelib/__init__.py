@@ -7,7 +7,8 @@ trees with named frames; the course's robots; drawings; orientation (axis-angle,
 roll-pitch-yaw, quaternions, slerp, the orientation error) in :mod:`kinelib.orientation`;
 velocity kinematics (angular velocity, the geometric Jacobian in the base and tool frames,
 manipulability, the velocity and force ellipsoids, statics) in :mod:`kinelib.velocity`;
-and, in :mod:`kinelib.ik`, inverse kinematics.
+twists, SE(3)'s exponential and FK by the product of exponentials in :mod:`kinelib.screws`;
+URDF files read into trees by :mod:`kinelib.urdf`; and, in :mod:`kinelib.ik`, inverse kinematics.
 
 Examples
 --------
@@ -38,8 +39,8 @@ __version__ = "0.1.0"
 
 
 def __getattr__(name):
-    # kinelib.ik and kinelib.display load on first use: they are not needed to import kinelib
-    if name in ("ik", "display", "workspace"):
+    # kinelib.ik, kinelib.display and the others load on first use: they are not needed to import kinelib
+    if name in ("ik", "display", "workspace", "screws", "urdf"):
         import importlib
 
         return importlib.import_module(f".{name}", __name__)
