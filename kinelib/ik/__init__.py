@@ -53,6 +53,19 @@ Robots (:mod:`kinelib.ik.robots`; lecture "Customized Kinematics Solvers",
     heading, base pose (through the centre of rotation) and lift angle putting
     the lift at an object; the closest possible when no exact solution exists.
 
+Six-joint arms (:mod:`kinelib.ik.sixr`; closed form, every solution)
+-------------------------------------------------------------------
+``puma560(target, table=None, limits=None, tool=None)``
+    a Puma 560's (standard DH, spherical wrist) flange at a pose (4, 4) or
+    (N, 4, 4): Pieper's decoupling, up to 8 branches named
+    ``left/right-up/down-noflip/flip`` (``.names``), singular cases in
+    ``.singular``.
+``ur5(target, table=None, limits=None, tool=None)``
+    the UR family (UR3/5/10, their e-Series): Hawkins' closed form, up to 8
+    branches named ``left/right-wrist_up/down-elbow_up/down``.
+``sixr_tree(table, name="6R arm", limits=None)``
+    a standard DH table as a tree (joints ``J1`` .. ``J6``, frame ``flange``).
+
 Angles (:mod:`kinelib.ik._angles`, also used by the autograder's specs)
 ----------------------------------------------------------------------
 ``wrap_angle(theta)``
@@ -81,6 +94,7 @@ from ._angles import wrap_angle
 from .numerical import Chain, chain_joints, jacobian, rotation_error, solve
 from .planar import one_link, planar_fk, three_link, three_link_free, two_link, two_link_closest
 from .result import IKResult
+from .sixr import PUMA560_LIMITS, UR5_LIMITS, puma560, sixr_tree, ur5
 from .robots import (calliope_arm, calliope_look_at, cozmo_approach, cozmo_head_look_at,
                      cozmo_lift_for_height)
 
@@ -88,5 +102,5 @@ __all__ = [
     "IKResult", "planar_fk", "one_link", "two_link", "two_link_closest", "three_link", "three_link_free",
     "jacobian", "solve", "chain_joints", "Chain", "rotation_error",
     "calliope_look_at", "calliope_arm", "cozmo_lift_for_height", "cozmo_head_look_at", "cozmo_approach",
-    "wrap_angle",
+    "wrap_angle", "puma560", "ur5", "sixr_tree", "PUMA560_LIMITS", "UR5_LIMITS",
 ]

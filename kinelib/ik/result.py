@@ -22,7 +22,13 @@ tuples and to ``[]`` when the target is unreachable.  It also carries:
 ``valid``
     for a batch only: a boolean array ``(n_branches, N)`` saying which branch
     solves which target (branches are then tuples of arrays, and invalid
-    entries hold the closest configuration, never NaN).
+    entries hold the closest configuration, never NaN);
+``names``
+    the six-joint solvers (:mod:`kinelib.ik.sixr`): the branches' names, in
+    their order (``"left-up-noflip"``, ...; all of them for a batch);
+``singular``
+    the six-joint solvers: ``None`` (``""`` in a batch) or a sentence naming
+    the singular case the target is in and how it was handled.
 """
 
 from __future__ import annotations
@@ -46,7 +52,7 @@ class IKResult(list):
 
     def __init__(self, branches=(), *, q=None, success=False, residual=np.inf, iterations=0,
                  reason=None, orientation_residual=None, valid=None, joints=None, phi=None, clipped=None,
-                 heading=None, distance=None, pose=None):
+                 heading=None, distance=None, pose=None, names=None, singular=None):
         super().__init__(branches)
         self.q = {} if q is None else q
         self.success = success
@@ -59,6 +65,7 @@ class IKResult(list):
         self.phi = phi  # 3-link and Calliope arm solvers: the tool / approach angle used
         self.clipped = clipped  # cozmo_head_look_at: the angle was clipped onto the limits
         self.heading, self.distance, self.pose = heading, distance, pose  # cozmo_approach
+        self.names, self.singular = names, singular  # six-joint arms: branch names, the singular case
 
     @classmethod
     def from_branches(cls, branches, valid, q, residual, why, *, single=None, joints=None, **fields):

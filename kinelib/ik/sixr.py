@@ -1,0 +1,588 @@
+"""Closed-form IK of six-joint arms: the Puma 560 by Pieper's decoupling, the UR family by Hawkins' method.
+
+Both arms are given by a *standard* DH table (Spong, Corke; :mod:`kinelib.dh`),
+``A_i = RotZ(θ_i + q_i)·TransZ(d_i)·TransX(a_i)·RotX(α_i)``, millimetres and
+radians, and both solvers read every length from the table they are given
+(``kinelib.dh.PUMA560_STANDARD_DH`` and ``kinelib.dh.UR5_STANDARD_DH`` by
+default, looked up when called), so FK and IK cannot disagree about the robot.
+:func:`sixr_tree` builds the same arm as a :class:`~kinelib.tree.KinematicTree`
+(joints ``J1`` .. ``J6``, tool frame ``flange``), the FK the tests check every
+answer with.
+
+:func:`puma560` (Pieper 1968; Craig, *Introduction to Robotics*, §4.6-4.7;
+Siciliano et al., *Robotics*, §2.12.6): the last three axes meet in a point,
+the wrist centre, so the position problem and the orientation problem come
+apart.  The wrist centre fixes the first three joints (θ1 from the shoulder
+offset, θ2 and θ3 from the planar 2-link arm of the lecture "Solving the 2-Link
+Planar Arm"); the orientation left over, ``R36 = R03ᵀ R``, is a Z-Y-Z Euler
+triple (lecture 6 (orientation)) that gives θ4, θ5, θ6.
+
+:func:`ur5` (Hawkins, "Analytic Inverse Kinematics for the Universal Robots
+UR-5/UR-10 Arms", 2013; Lynch & Park, *Modern Robotics*, §6.1): no spherical
+wrist (d5 and d6 put the last axes apart), but joints 2, 3 and 4 are parallel,
+so θ1 comes from the point p5 (a distance d4 from the base axis), θ5 and θ6
+from the tool's axes seen from joint 2's axis, and θ2, θ3, θ4 from a planar
+3-link arm.
+
+Each returns an :class:`~kinelib.ik.IKResult` with up to eight branches, their
+names in ``.names`` (``"left-up-noflip"`` ..., ``"left-wrist_up-elbow_up"`` ...)
+and what singular case the target is in, if any, in ``.singular``.
+
+Examples
+--------
+>>> import numpy as np
+>>> from kinelib.dh import PUMA560_STANDARD_DH
+>>> q = [0.3, -0.5, 0.8, 0.4, 0.6, -0.2]
+>>> T = sixr_tree(PUMA560_STANDARD_DH).transform("flange", "base", dict(zip(JOINTS, q)))
+>>> r = puma560(T)
+>>> len(r), r.names[7], np.allclose(r[7], q)
+(8, 'right-down-flip', True)
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+
+from .. import dh as _dh
+from ..transforms import invert_transform
+from ..tree import KinematicTree
+from ._angles import TOL, check_limits, fit, wrap
+from .planar import C2_TOL, two_link_branches
+from .result import IKResult
+
+__all__ = ["puma560", "ur5", "sixr_tree", "JOINTS", "PUMA560_LIMITS", "UR5_LIMITS"]
+
+#: The joints' names in :func:`sixr_tree` and in a result's ``q``.
+JOINTS = ("J1", "J2", "J3", "J4", "J5", "J6")
+#: The Puma 560's joint limits (rad): Corke's Robotics Toolbox for Python, roboticstoolbox/models/DH/Puma560.py
+#: (1.5.0), qlim in degrees: ±160, −45 .. 225, −225 .. 45, −110 .. 170, ±100, ±266.
+PUMA560_LIMITS = tuple((math.radians(lo), math.radians(hi)) for lo, hi in
+                       ((-160, 160), (-45, 225), (-225, 45), (-110, 170), (-100, 100), (-266, 266)))
+#: The UR5's joint limits (rad): ±360° on every joint (Universal Robots, UR5 technical specifications).
+UR5_LIMITS = ((-2 * math.pi, 2 * math.pi),) * 6
+
+SINGULAR = 1e-10  # sin θ5 (or a distance ratio) below this: the singular case, handled as documented
+SAME = 1e-9  # rad: branches whose joints all agree this well are one solution, listed once
+ON_AXIS = 1e-9  # mm: a point this close to joint 1's axis is on it
+
+_PUMA_NAMES = tuple(f"{s}-{e}-{w}" for s in ("left", "right") for e in ("up", "down") for w in ("noflip", "flip"))
+_UR_NAMES = tuple(f"{s}-wrist_{w}-elbow_{e}" for s in ("left", "right") for w in ("up", "down")
+                  for e in ("up", "down"))
+# the branches' sign choices, one column per branch (order of the names above)
+_S = np.repeat([1.0, -1.0], 4)[:, None]  # shoulder: left +1, right −1
+_M = np.tile(np.repeat([1.0, -1.0], 2), 2)[:, None]  # middle choice: Puma elbow up / UR wrist up: +1
+_L = np.tile([1.0, -1.0], 4)[:, None]  # last choice: Puma noflip / UR elbow up: +1
+# branch pairs (a < b) one sign choice apart (their indices differ in one bit of 4·shoulder + 2·middle + last)
+_PAIRS = tuple(np.array(v) for v in zip(*[(a, b) for b in range(8) for a in range(b) if bin(a ^ b).count("1") == 1]))
+
+
+# ----------------------------------------------------------------------------- the arms as tables
+def _check_table(table, name, alphas, zero):
+    """The table as a (6, 4) float array, or a ValueError saying which entry breaks the arm's structure."""
+    try:
+        t = np.array([tuple(float(v) for v in row) for row in table], dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"table must be 6 standard DH rows (d, θ, a, α), got {table!r:.80}") from None
+    if t.shape != (6, 4) or not np.all(np.isfinite(t)):
+        raise ValueError(f"table must be 6 finite standard DH rows (d, θ, a, α), got shape {t.shape}")
+    for i, alpha in enumerate(alphas):
+        if abs(wrap(t[i, 3] - alpha)) > 1e-9:
+            raise ValueError(f"table is not {name}'s geometry: row {i + 1} (joint {i + 1}) has α = {t[i, 3]:.6g}, "
+                             f"the method needs α{i + 1} = {alpha:.6g} (α = {tuple(round(a, 4) for a in alphas)})")
+    for col, i in zero:
+        if abs(t[i, col]) > 1e-9:
+            label = "dθaα"[col]
+            raise ValueError(f"table is not {name}'s geometry: row {i + 1} has {label}{i + 1} = {t[i, col]:.6g}, "
+                             f"the method needs {label}{i + 1} = 0")
+    return t
+
+
+@functools.lru_cache(maxsize=16)
+def _puma_geometry(table):
+    t = _check_table(table, "a Puma 560-like arm (spherical wrist)", (math.pi / 2, 0, -math.pi / 2, math.pi / 2,
+                                                                      -math.pi / 2, 0),
+                     [(2, 0), (2, 3), (2, 4), (2, 5), (0, 4)])  # a1 = a4 = a5 = a6 = 0, d5 = 0
+    if not t[1, 2] > 0:
+        raise ValueError(f"table's a2 (the upper arm) must be positive for the Puma solver, got {t[1, 2]:.6g}")
+    if math.hypot(t[2, 2], t[3, 0]) == 0:
+        raise ValueError("table's forearm (a3, d4) has zero length")
+    return dict(d1=t[0, 0], D=t[1, 0] + t[2, 0], a2=t[1, 2], a3=t[2, 2], d4=t[3, 0], d6=t[5, 0],
+                offset=t[:, 1].copy(), table=t)
+
+
+@functools.lru_cache(maxsize=16)
+def _ur_geometry(table):
+    t = _check_table(table, "a UR-like arm", (math.pi / 2, 0, 0, math.pi / 2, -math.pi / 2, 0),
+                     [(2, 0), (2, 3), (2, 4), (2, 5)])  # a1 = a4 = a5 = a6 = 0
+    if t[1, 2] == 0 or t[2, 2] == 0:
+        raise ValueError(f"table's a2 and a3 (upper arm, forearm) must be non-zero, got {t[1, 2]:.6g}, {t[2, 2]:.6g}")
+    return dict(d1=t[0, 0], D=t[1, 0] + t[2, 0] + t[3, 0], a2=t[1, 2], a3=t[2, 2], d5=t[4, 0], d6=t[5, 0],
+                offset=t[:, 1].copy(), table=t)
+
+
+def _key(table):
+    """A hashable copy of a table (the geometry caches are keyed by it)."""
+    try:
+        return tuple(tuple(float(v) for v in row) for row in table)
+    except (TypeError, ValueError):
+        raise ValueError(f"table must be 6 standard DH rows (d, θ, a, α), got {table!r:.80}") from None
+
+
+@functools.lru_cache(maxsize=16)
+def _tree(table, name):
+    return sixr_tree(table, name)
+
+
+def sixr_tree(table, name="6R arm", limits=None):
+    """A six-joint arm's standard DH table as a :class:`~kinelib.tree.KinematicTree`.
+
+    Frames ``base``, ``J1`` .. ``J6`` (revolute, ``q_offset`` the table's θ)
+    and ``flange`` (the standard DH frame 6), by
+    :func:`kinelib.dh.standard_to_tree`; the pose of the tool flange is
+    ``tree.transform("flange", "base", q)``.
+
+    Parameters
+    ----------
+    table : 6 rows (d, θ, a, α), mm and rad
+    name : str
+    limits : 6 (lo, hi) pairs or None (e.g. :data:`PUMA560_LIMITS`)
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from kinelib.dh import UR5_STANDARD_DH
+    >>> T = sixr_tree(UR5_STANDARD_DH).transform("flange", "base", {})
+    >>> T[:3, 3].round(3).tolist() == [-817.25, -191.45, round(UR5_STANDARD_DH[0][0] - 94.65, 3)]
+    True
+    """
+    rows = _dh.standard_to_tree(table)
+    if len(rows) != 7:
+        raise ValueError(f"table must have 6 rows (one per joint), got {len(rows) - 1}")
+    lim = check_limits(limits, 6)
+    tree = KinematicTree(name, source="standard DH table, kinelib.dh.standard_to_tree")
+    tree.add_frame("base")
+    parent = "base"
+    for i, joint in enumerate(JOINTS):
+        d, _, r, alpha = rows[i]
+        tree.add_frame(joint, parent, "revolute", d=d, theta=rows[i][1], r=r, alpha=alpha,
+                       limits=lim[i], description=f"joint {i + 1}")
+        parent = joint
+    d, theta, r, alpha = rows[6]
+    tree.add_frame("flange", parent, d=d, theta=theta, r=r, alpha=alpha, description="standard DH frame 6")
+    # standard_to_tree keeps each row's θ (the joint offset) in the row that places the *next* joint; the
+    # tree's rows are exactly chain_fk's, so q_i here is the table's q_i
+    return tree
+
+
+# ----------------------------------------------------------------------------- checking input
+def _poses(target, name):
+    """``target`` as an (N, 4, 4) stack of rigid transforms and whether it was a batch."""
+    try:
+        T = np.asarray(target, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be a 4x4 pose or an (N, 4, 4) stack of them, got {target!r:.60}") from None
+    if T.shape[-2:] != (4, 4) or T.ndim not in (2, 3):
+        raise ValueError(f"{name} must have shape (4, 4) or (N, 4, 4), got {T.shape}")
+    if not np.all(np.isfinite(T)):
+        raise ValueError(f"{name} must be finite (it holds NaN or inf)")
+    batch = T.ndim == 3
+    T = T if batch else T[None]
+    R = T[:, :3, :3]
+    if not np.allclose(R @ np.swapaxes(R, 1, 2), np.eye(3), atol=1e-6, rtol=0) or np.any(np.linalg.det(R) < 0):
+        raise ValueError(f"{name} is not a rigid transform: its 3x3 part is not a rotation (R·Rᵀ ≠ I or det R < 0); "
+                         f"build it from kinelib's rot_x/rot_y/rot_z and translate, or re-orthonormalise it")
+    if not np.allclose(T[:, 3], [0, 0, 0, 1], atol=1e-9, rtol=0):
+        raise ValueError(f"{name} is not a rigid transform: its bottom row is not [0, 0, 0, 1]")
+    return T, batch
+
+
+def _flange(target, tool):
+    T, batch = _poses(target, "target")
+    if tool is not None:
+        tool, _ = _poses(tool, "tool")
+        if len(tool) != 1:
+            raise ValueError("tool must be one 4x4 transform (the tool in the flange frame)")
+        T = T @ invert_transform(tool[0], check=False)
+    return T, batch
+
+
+# ----------------------------------------------------------------------------- shared steps
+def _shoulder(px, py, D, sign, zero):
+    """θ1 with ``p·z1 = D`` for z1 = (sin θ1, −cos θ1, 0) (the point a distance D beside joint 1's axis).
+
+    ``px sin θ1 − py cos θ1 = ρ sin(θ1 − φ) = D``: θ1 = φ + asin(D/ρ) (right,
+    sign −1: the point on the +x1 side) or φ + π − asin(D/ρ) (left, +1).
+    Returns ``(θ1, reachable, coincide, on_axis)``; a point on the axis
+    (ρ = D = 0) takes θ1 = ``zero``.
+    """
+    rho = np.hypot(px, py)
+    on_axis = (abs(D) <= ON_AXIS) & (rho <= ON_AXIS)
+    reach = rho >= abs(D) * (1 - 1e-12) - ON_AXIS
+    ratio = np.where(on_axis, 0.0, D / np.maximum(rho, 1e-300))
+    coincide = np.abs(ratio) >= 1 - 1e-12  # on the cylinder: left and right are one branch
+    ratio = np.where(coincide, np.sign(ratio), ratio)
+    phi = np.where(on_axis, zero, np.arctan2(py, px))
+    s = np.arcsin(ratio)
+    theta1 = phi + np.where(sign > 0, math.pi - s, s)
+    return theta1, reach & np.ones_like(theta1, dtype=bool), coincide, on_axis
+
+
+def _fit_joint(theta, lim):
+    """``theta`` wrapped to (−π, π] when that is inside ``lim``, else shifted by 2π into it (ok False: none)."""
+    t = wrap(theta)
+    if lim is None:
+        return t, np.ones(t.shape, dtype=bool)
+    inside = (t >= lim[0] - TOL) & (t <= lim[1] + TOL)
+    shifted, ok = fit(theta, lim)
+    return np.where(inside, np.clip(t, *lim), shifted), inside | ok
+
+
+def _finish(geom, thetas, reach, dup, names, lim, T, single, why, notes, tree_name):
+    """IKResult from the DH angles (B, N) of each joint: offsets off, limits, duplicates, q, residuals."""
+    B, N = thetas[0].shape
+    cols, valid = [], reach.copy()
+    for i in range(6):
+        q, ok = _fit_joint(thetas[i] - geom["offset"][i], lim[i])
+        cols.append(q)
+        valid &= ok
+    # one solution listed once: a branch equal to an earlier valid one (a singular case) is dropped.  Only
+    # branches one sign choice apart can meet (chains of them cover the rest), so 12 pairs, not 28.
+    valid &= ~dup
+    C = np.stack(cols)
+    a_idx, b_idx = _PAIRS
+    same = np.all(np.abs(wrap(C[:, b_idx] - C[:, a_idx])) <= SAME, axis=0) & valid[a_idx]
+    if same.any():
+        drop = np.zeros_like(valid)
+        for k in np.flatnonzero(same.any(axis=1)):
+            drop[b_idx[k]] |= same[k]
+        valid &= ~drop
+    any_valid = valid.any(axis=0)
+    first = np.argmax(valid, axis=0)
+    q = {}
+    for i, joint in enumerate(JOINTS):
+        chosen = np.take_along_axis(cols[i], first[None], 0)[0]
+        fallback = cols[i][0] if lim[i] is None else np.clip(cols[i][0], *lim[i])
+        q[joint] = np.where(any_valid, chosen, fallback)
+    residual = np.zeros(N)
+    rot = np.zeros(N)
+    miss = ~any_valid
+    if miss.any():  # exact branches reach the target; measure the others by the tree's FK
+        tree = _tree(_key(geom["table"]), tree_name)
+        F = tree.transform("flange", "base", {j: q[j][miss] for j in JOINTS}, limits="ignore").reshape(-1, 4, 4)
+        residual[miss] = np.linalg.norm(F[:, :3, 3] - T[miss, :3, 3], axis=1)
+        cos = (np.einsum("nij,nij->n", F[:, :3, :3], T[miss, :3, :3]) - 1) / 2
+        rot[miss] = np.arccos(np.clip(cos, -1, 1))
+    branches = [tuple(c[b] for c in cols) for b in range(B)]
+    singular = np.full(N, "", dtype=object)
+    for n in np.flatnonzero(np.any([m for m, _ in notes], axis=0)):
+        singular[n] = "; ".join(text for m, text in notes if m[n])
+    result = IKResult.from_branches(branches, valid, q, residual, why, single=single,
+                                    orientation_residual=rot, singular=singular)
+    if single:
+        result.names = [n for n, ok in zip(names, valid[:, 0]) if ok]
+        result.singular = result.singular or None
+    else:
+        result.names = list(names)
+    return result
+
+
+def _note(mask, text):
+    """A singular case's note: (where it holds (N,), the sentence)."""
+    return np.asarray(mask, dtype=bool), text
+
+
+# ----------------------------------------------------------------------------- Puma 560
+def puma560(target, table=None, limits=None, tool=None):
+    """Every joint setting putting a Puma 560's flange at a pose: Pieper's decoupling, up to 8 branches.
+
+    Craig, *Introduction to Robotics* (3rd ed.), §4.6-4.7 (the Puma 560's
+    solution); Siciliano et al., *Robotics* (2009), §2.12.6 (the spherical
+    wrist); Lynch & Park, *Modern Robotics* (2017), §6.1.1; Paul and Zhang
+    (1986) for the configuration names.
+
+    1. Wrist centre: the last three axes meet at frame 4's origin,
+       ``p_w = p − d6 z`` (p, z the target's position and approach axis).
+    2. θ1: ``p_w`` lies the shoulder offset D = d2 + d3 beside joint 1's axis,
+       ``p_wx sin θ1 − p_wy cos θ1 = D``: θ1 = φ + asin(D/ρ) (right) or
+       φ + π − asin(D/ρ) (left).
+    3. θ2, θ3: in joint 2's plane the wrist centre is
+       (x1, y1) = (p_wx cos θ1 + p_wy sin θ1, p_wz − d1), reached by a 2-link
+       arm of lengths a2 and √(a3² + d4²) (:func:`kinelib.ik.planar.two_link_branches`),
+       θ3 = its elbow angle − atan2(d4, a3).  Elbow up and down.
+    4. θ4, θ5, θ6: ``R36 = R03ᵀ R = RotZ(θ4)·RotY(−θ5)·RotZ(θ6)``, Z-Y-Z Euler
+       angles: θ4 = atan2(R36[1,2], R36[0,2]) (no flip) or that + π (flip),
+       then θ5 and θ6 from θ4 (so the product is exact near θ5 = 0 too).
+
+    Parameters
+    ----------
+    target : (4, 4) or (N, 4, 4)
+        The flange's pose (the standard DH frame 6, or the tool's with
+        ``tool``) in the base frame, mm.  Must be a rigid transform.
+    table : 6 standard DH rows (d, θ, a, α), optional
+        Default ``kinelib.dh.PUMA560_STANDARD_DH`` (mm, with the pedestal).
+        Any table of this structure works: α = (π/2, 0, −π/2, π/2, −π/2, 0),
+        a1 = a4 = a5 = a6 = 0, d5 = 0 (the spherical wrist), a2 > 0; d2, d3,
+        d6 and the θ offsets are free.
+    limits : 6 (lo, hi) pairs or None, optional
+        Joint limits in radians (:data:`PUMA560_LIMITS` are the Puma's):
+        branches outside them are dropped; an angle is wrapped to (−π, π]
+        when that fits, else shifted by 2π into the limits.
+    tool : (4, 4), optional
+        The tool frame in the flange frame; the target is then the tool's pose.
+
+    Returns
+    -------
+    IKResult
+        Branches ``(q1, .., q6)`` (the table's joint values, the θ offsets
+        taken off) named in ``.names``, in the order
+        ``left-up-noflip, left-up-flip, left-down-noflip, ..., right-down-flip``
+        (Robotics Toolbox's ``ikine_a`` configurations "lun" .. "rdf"):
+
+        - ``left`` / ``right``: the wrist centre on the −x1 / +x1 side of the
+          shoulder (x1 joint 2's x axis at θ2 = 0), θ1 from the + / − sign above;
+        - ``up`` / ``down``: the elbow above / below the line from shoulder to
+          wrist centre;
+        - ``noflip`` / ``flip``: θ5 ≤ 0 / ≥ 0 (θ4 and θ4 + π).
+
+        ``q`` is ``{"J1": .., "J6": ..}`` (the first branch); ``[]`` and a
+        ``reason`` when there is none, with ``q`` the first branch's clipped
+        formulas (the arm stretched or folded towards the target, a near
+        configuration, not a proven closest one) and ``residual`` (mm) /
+        ``orientation_residual`` (rad) measured by FK.  For batches the eight
+        branches are arrays and ``.valid`` (8, N) says where each is a
+        distinct solution; ``.names`` then lists all eight.
+
+        Singular cases (``.singular`` says which; None when none):
+
+        - elbow stretched or folded, or the wrist centre exactly D from joint
+          1's axis: two branches coincide and are listed once;
+        - the wrist centre on joint 1's axis (possible only with D = 0): θ1 is
+          free, a continuum; θ1 is fixed at q1 = 0 and the left branches (the
+          same family) are dropped;
+        - θ5 = 0 (axes 4 and 6 in line): only θ4 + θ6 is determined; q4 is
+          fixed at 0 and the flipped wrist (the same family) is dropped.
+
+    Raises
+    ------
+    ValueError
+        A target (or tool) that is not a rigid transform, or a table that is
+        not of the Puma's structure, naming the argument.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from kinelib.dh import PUMA560_STANDARD_DH
+    >>> tree = sixr_tree(PUMA560_STANDARD_DH)
+    >>> q = dict(zip(JOINTS, [0.3, -0.5, 0.8, 0.4, 0.6, -0.2]))
+    >>> r = puma560(tree.transform("flange", "base", q))
+    >>> r.names[:2], r.singular
+    (['left-up-noflip', 'left-up-flip'], None)
+    >>> all(np.allclose(tree.transform("flange", "base", dict(zip(JOINTS, b))),
+    ...                 tree.transform("flange", "base", q)) for b in r)
+    True
+    >>> puma560(np.eye(4)).reason
+    'the wrist centre is nearer to joint 1 than the shoulder offset allows (d2 + d3 = 150.05 mm)'
+    """
+    geom = _puma_geometry(_key(_dh.PUMA560_STANDARD_DH if table is None else table))
+    lim = check_limits(limits, 6)
+    T, batch = _flange(target, tool)
+    N = len(T)
+    R, p = T[:, :3, :3], T[:, :3, 3]
+    d1, D, a2, a3, d4, d6, off = (geom[k] for k in ("d1", "D", "a2", "a3", "d4", "d6", "offset"))
+    # 1. the wrist centre
+    pw = p - d6 * R[:, :, 2]
+    px, py, pz = pw[:, 0], pw[:, 1], pw[:, 2]
+    # 2. θ1, for the 8 branches (B, N)
+    theta1, reach_s, coincide_s, on_axis = _shoulder(px, py, D, _S, off[0])
+    c1, s1 = np.cos(theta1), np.sin(theta1)
+    # 3. θ2, θ3: the planar 2-link arm in joint 2's plane
+    x1 = px * c1 + py * s1
+    y1 = np.broadcast_to(pz - d1, x1.shape)
+    L2 = math.hypot(a3, d4)
+    beta = math.atan2(d4, a3)
+    ((t2p, t3p), (t2m, t3m)), reach_e = two_link_branches(x1, y1, a2, L2)
+    # elbow up: the upper arm turned up from the shoulder-wrist line: s2− on the right, s2+ on the left
+    plus = (_S * _M) > 0
+    theta2 = np.where(plus, t2p, t2m)
+    theta3 = np.where(plus, t3p, t3m) - beta
+    c2r = (x1 * x1 + y1 * y1 - a2 * a2 - L2 * L2) / (2 * a2 * L2)
+    coincide_e = np.abs(c2r) >= 1 - C2_TOL
+    # 4. the wrist: M = R03ᵀ R = RotY(θ23)·RotZ(−θ1)·R
+    t23 = theta2 + theta3
+    c23, s23 = np.cos(t23), np.sin(t23)
+    u0 = [c1 * R[:, 0, j] + s1 * R[:, 1, j] for j in range(3)]
+    u1 = [-s1 * R[:, 0, j] + c1 * R[:, 1, j] for j in range(3)]
+    u2 = [R[:, 2, j] for j in range(3)]
+    M0 = [c23 * u0[j] + s23 * u2[j] for j in range(3)]
+    M1 = u1
+    M2 = [-s23 * u0[j] + c23 * u2[j] for j in range(3)]
+    sb = np.hypot(M0[2], M1[2])
+    wrist_singular = sb <= SINGULAR
+    a = np.where(wrist_singular, off[3], np.arctan2(M1[2], M0[2]))
+    a = np.where(_L > 0, a, a + math.pi)
+    ca, sa = np.cos(a), np.sin(a)
+    b = np.arctan2(ca * M0[2] + sa * M1[2], M2[2])
+    c = np.arctan2(-sa * M0[0] + ca * M1[0], -sa * M0[1] + ca * M1[1])
+    thetas = [theta1, theta2, theta3, a, -b, c]
+    reach = reach_s & reach_e
+    dup = ((_S > 0) & on_axis) | ((_L < 0) & wrist_singular)
+    notes = [
+        _note(on_axis, "shoulder: the wrist centre is on joint 1's axis, θ1 is free (a continuum): q1 fixed at 0, "
+                       "the left branches (the same family) dropped"),
+        _note(coincide_s & reach_s[0] & ~on_axis, "shoulder: the wrist centre is exactly d2 + d3 from joint 1's axis, "
+                                        "left and right coincide (listed once)"),
+        _note((coincide_e & reach_e).any(axis=0), "elbow: stretched or folded, up and down coincide (listed once)"),
+        _note((wrist_singular & reach).any(axis=0), "wrist: θ5 = 0 (or π), axes 4 and 6 in line, only θ4 + θ6 is "
+                                                    "determined: q4 fixed at 0, the flipped wrist (the same "
+                                                    "family) dropped"),
+    ]
+    why = np.where(~reach_s[0], f"the wrist centre is nearer to joint 1 than the shoulder offset allows "
+                                f"(d2 + d3 = {abs(D):.6g} mm)",
+                   np.where(~reach_e.any(axis=0), "the wrist centre is out of reach (farther than the arm "
+                                                  "stretches or nearer than it folds)",
+                            "no branch reaches the target within the joint limits"))
+    return _finish(geom, thetas, reach, dup, _PUMA_NAMES, lim, T, not batch, why.astype(object), notes,
+                   "Puma 560")
+
+
+# ----------------------------------------------------------------------------- UR5
+def ur5(target, table=None, limits=None, tool=None):
+    """Every joint setting putting a UR5's (or UR3's, UR10's, ...) flange at a pose: up to 8 branches.
+
+    Hawkins, "Analytic Inverse Kinematics for the Universal Robots UR-5/UR-10
+    Arms" (2013); Lynch & Park, *Modern Robotics* (2017), §6.1.  The wrist is
+    not spherical (d5, d6 ≠ 0), but joints 2, 3, 4 are parallel:
+
+    1. θ1: p5 = p − d6 z (the origin of frame 5) lies D = d4 (+ d2 + d3)
+       beside joint 1's axis: θ1 = atan2(p5y, p5x) ± acos(D/ρ) + π/2 (left +,
+       right −).
+    2. θ5: the tool axis z seen along z1 = (sin θ1, −cos θ1, 0), joint 2's
+       axis: cos θ5 = z·z1, sin θ5 = ±√((z·x1)² + z_z²) (wrist up +, down −).
+    3. θ6: z1 in the tool frame is (sin θ5 cos θ6, −sin θ5 sin θ6, cos θ5), so
+       θ6 = atan2(−y·z1 / sin θ5, x·z1 / sin θ5).
+    4. θ2, θ3, θ4: a planar 3-link arm in joint 2's plane: θ2 + θ3 + θ4 the
+       angle of x4 = cos θ5 (cos θ6 x − sin θ6 y) − sin θ5 z, and θ2, θ3 the
+       2-link arm (|a2|, |a3|) reaching p4 = p5 + d5 (sin θ6 x + cos θ6 y)
+       (:func:`kinelib.ik.planar.two_link_branches`); elbow up and down.
+
+    Every length comes from ``table`` (d1 included: UR's published UR5 value
+    is 89.159 mm).
+
+    Parameters
+    ----------
+    target : (4, 4) or (N, 4, 4)
+        The flange's pose (standard DH frame 6) in the base frame, mm.
+    table : 6 standard DH rows (d, θ, a, α), optional
+        Default ``kinelib.dh.UR5_STANDARD_DH``.  Any table of the UR's
+        structure: α = (π/2, 0, 0, π/2, −π/2, 0), a1 = a4 = a5 = a6 = 0,
+        a2, a3 ≠ 0 (UR3, UR5, UR10, their e-Series).
+    limits : 6 (lo, hi) pairs or None, optional
+        Joint limits (:data:`UR5_LIMITS`: ±2π): branches outside are dropped;
+        an angle is wrapped to (−π, π] when that fits, else shifted by 2π.
+    tool : (4, 4), optional
+        The tool frame in the flange frame.
+
+    Returns
+    -------
+    IKResult
+        Branches ``(q1, .., q6)`` named ``left-wrist_up-elbow_up``,
+        ``left-wrist_up-elbow_down``, ... ``right-wrist_down-elbow_down``
+        (shoulder, wrist, elbow):
+
+        - ``left`` / ``right``: + / − in step 1 (p5 on the −x1 / +x1 side of
+          the shoulder);
+        - ``wrist_up`` / ``wrist_down``: θ5 ≥ 0 / ≤ 0 in step 2;
+        - ``elbow_up`` / ``elbow_down``: on the left shoulder θ3's sign
+          matches sign(a2·a3) / is opposite (the elbow above / below the
+          shoulder-wrist line when the arm reaches out); mirrored on the right.
+
+        Otherwise as :func:`puma560` (``q``, ``reason``, ``residual``,
+        ``orientation_residual``, ``valid`` for batches, ``.singular``):
+
+        - p5 exactly D from joint 1's axis (the shoulder singularity), or the
+          elbow stretched or folded: two branches coincide, listed once;
+        - sin θ5 = 0 (the wrist singularity: axes 2, 3, 4 and 6 parallel):
+          θ6 is free (a continuum); q6 is fixed at 0 and the two wrist
+          branches (then the same) are listed once.
+
+    Raises
+    ------
+    ValueError
+        A target (or tool) that is not a rigid transform, or a table that is
+        not of the UR's structure, naming the argument.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from kinelib.dh import UR5_STANDARD_DH
+    >>> tree = sixr_tree(UR5_STANDARD_DH)
+    >>> q = dict(zip(JOINTS, [0.4, -1.2, 1.5, -0.6, 1.1, 0.3]))
+    >>> r = ur5(tree.transform("flange", "base", q))
+    >>> len(r), r.names[0], any(np.allclose(b, list(q.values())) for b in r)
+    (8, 'left-wrist_up-elbow_up', True)
+    >>> far = np.eye(4); far[:3, 3] = [2000.0, 0, 0]
+    >>> ur5(far) == [], ur5(far).reason
+    (True, 'the wrist (p4) is out of reach: farther than the arm stretches or nearer than it folds')
+    """
+    geom = _ur_geometry(_key(_dh.UR5_STANDARD_DH if table is None else table))
+    lim = check_limits(limits, 6)
+    T, batch = _flange(target, tool)
+    R, p = T[:, :3, :3], T[:, :3, 3]
+    d1, D, a2, a3, d5, d6, off = (geom[k] for k in ("d1", "D", "a2", "a3", "d5", "d6", "offset"))
+    X, Y, Z = R[:, :, 0], R[:, :, 1], R[:, :, 2]
+    # 1. θ1 from p5: θ1 = φ ± acos(D/ρ) + π/2 is _shoulder's φ + (π − asin) / asin, the same two angles
+    p5 = p - d6 * Z
+    theta1, reach_s, coincide_s, on_axis = _shoulder(p5[:, 0], p5[:, 1], D, _S, off[0])
+    c1, s1 = np.cos(theta1), np.sin(theta1)
+    # 2. θ5
+    c5 = Z[:, 0] * s1 - Z[:, 1] * c1
+    s5 = np.hypot(Z[:, 0] * c1 + Z[:, 1] * s1, np.broadcast_to(Z[:, 2], c1.shape))
+    wrist_singular = s5 <= SINGULAR
+    s5 = np.where(wrist_singular, 0.0, s5) * _M
+    theta5 = np.arctan2(s5, c5)
+    # 3. θ6 (free where sin θ5 = 0: q6 = 0)
+    xz1 = X[:, 0] * s1 - X[:, 1] * c1
+    yz1 = Y[:, 0] * s1 - Y[:, 1] * c1
+    sign5 = np.where(s5 < 0, -1.0, 1.0)
+    theta6 = np.where(wrist_singular, off[5], np.arctan2(-yz1 * sign5, xz1 * sign5))
+    c5, s5 = np.cos(theta5), np.sin(theta5)
+    c6, s6 = np.cos(theta6), np.sin(theta6)
+    # 4. θ2 + θ3 + θ4 from x4, θ2, θ3 from p4
+    x4 = [c5 * (c6 * X[:, k] - s6 * Y[:, k]) - s5 * Z[:, k] for k in range(3)]
+    theta234 = np.arctan2(x4[2], x4[0] * c1 + x4[1] * s1)
+    p4 = [p5[:, k] + d5 * (s6 * X[:, k] + c6 * Y[:, k]) for k in range(3)]
+    u = p4[0] * c1 + p4[1] * s1
+    v = np.broadcast_to(p4[2] - d1, u.shape)
+    L1, L2 = abs(a2), abs(a3)
+    ((t2p, t3p), (t2m, t3m)), reach_e = two_link_branches(u, v, L1, L2)
+    # a negative length points its link the other way: θ2 = planar θ0 − π, θ23 likewise for a3
+    k2, k3 = (math.pi if a2 < 0 else 0.0), (math.pi if a3 < 0 else 0.0)
+    up_sign = np.sign(a2 * a3)  # θ3 = planar θ1 + (k2 − k3) has planar θ1's sign times sign(a2 a3)
+    plus = (_S * _L * up_sign) > 0
+    theta2 = np.where(plus, t2p, t2m) - k2
+    theta3 = np.where(plus, t3p, t3m) + k2 - k3
+    theta4 = theta234 - theta2 - theta3
+    c2r = (u * u + v * v - L1 * L1 - L2 * L2) / (2 * L1 * L2)
+    coincide_e = np.abs(c2r) >= 1 - C2_TOL
+    thetas = [theta1, theta2, theta3, theta4, theta5, theta6]
+    reach = reach_s & reach_e
+    dup = (_S > 0) & on_axis
+    notes = [
+        _note(on_axis, "shoulder: p5 is on joint 1's axis, θ1 is free (a continuum): q1 fixed at 0, the left "
+                       "branches (the same family) dropped"),
+        _note(coincide_s & reach_s[0] & ~on_axis, "shoulder: p5 is exactly d4 from joint 1's axis (the shoulder "
+                                        "singularity), left and right coincide (listed once)"),
+        _note((coincide_e & reach_e & reach_s).any(axis=0), "elbow: stretched or folded, up and down coincide "
+                                                            "(listed once)"),
+        _note((wrist_singular & reach).any(axis=0), "wrist: sin θ5 = 0, axes 2, 3, 4 and 6 parallel, θ6 is free "
+                                                    "(a continuum): q6 fixed at 0, the two wrist branches "
+                                                    "coincide (listed once)"),
+    ]
+    why = np.where(~reach_s[0], f"p5 is nearer to joint 1's axis than d4 allows ({abs(D):.6g} mm)",
+                   np.where(~(reach_e & reach_s).any(axis=0),
+                            "the wrist (p4) is out of reach: farther than the arm stretches or nearer than it folds",
+                            "no branch reaches the target within the joint limits"))
+    return _finish(geom, thetas, reach, dup, _UR_NAMES, lim, T, not batch, why.astype(object), notes, "UR")
