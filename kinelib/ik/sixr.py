@@ -75,8 +75,17 @@ _UR_NAMES = tuple(f"{s}-wrist_{w}-elbow_{e}" for s in ("left", "right") for w in
 _S = np.repeat([1.0, -1.0], 4)[:, None]  # shoulder: left +1, right −1
 _M = np.tile(np.repeat([1.0, -1.0], 2), 2)[:, None]  # middle choice: Puma elbow up / UR wrist up: +1
 _L = np.tile([1.0, -1.0], 4)[:, None]  # last choice: Puma noflip / UR elbow up: +1
-# branch pairs (a < b) one sign choice apart (their indices differ in one bit of 4·shoulder + 2·middle + last)
-_PAIRS = tuple(np.array(v) for v in zip(*[(a, b) for b in range(8) for a in range(b) if bin(a ^ b).count("1") == 1]))
+
+
+def _pairs(*masks):
+    """Branch pairs (a < b) that can coincide: indices (4·shoulder + 2·middle + last) differing by a mask."""
+    return tuple(np.array(v) for v in zip(*[(a, b) for b in range(8) for a in range(b) if a ^ b in masks]))
+
+
+# one sign choice apart, or (on the shoulder's boundary, where x1 = 0 mirrors the arm's plane) the
+# shoulder and the elbow together: left-up is then right-down
+_PUMA_PAIRS = _pairs(1, 2, 4, 4 | 2)
+_UR_PAIRS = _pairs(1, 2, 4, 4 | 1)
 
 
 # ----------------------------------------------------------------------------- the arms as tables
@@ -240,7 +249,7 @@ def _fit_joint(theta, lim):
     return np.where(inside, np.clip(t, *lim), shifted), inside | ok
 
 
-def _finish(geom, thetas, reach, dup, names, lim, T, single, why, notes, tree_name):
+def _finish(geom, thetas, reach, dup, names, pairs, lim, T, single, why, notes, tree_name):
     """IKResult from the DH angles (B, N) of each joint: offsets off, limits, duplicates, q, residuals."""
     B, N = thetas[0].shape
     cols, valid = [], reach.copy()
@@ -249,10 +258,10 @@ def _finish(geom, thetas, reach, dup, names, lim, T, single, why, notes, tree_na
         cols.append(q)
         valid &= ok
     # one solution listed once: a branch equal to an earlier valid one (a singular case) is dropped.  Only
-    # branches one sign choice apart can meet (chains of them cover the rest), so 12 pairs, not 28.
+    # the pairs that can meet are compared (chains of them cover the rest): 16 of the 28.
     valid &= ~dup
     C = np.stack(cols)
-    a_idx, b_idx = _PAIRS
+    a_idx, b_idx = pairs
     same = np.all(np.abs(wrap(C[:, b_idx] - C[:, a_idx])) <= SAME, axis=0) & valid[a_idx]
     if same.any():
         drop = np.zeros_like(valid)
@@ -273,8 +282,7 @@ def _finish(geom, thetas, reach, dup, names, lim, T, single, why, notes, tree_na
         tree = _tree(_key(geom["table"]), tree_name)
         F = tree.transform("flange", "base", {j: q[j][miss] for j in JOINTS}, limits="ignore").reshape(-1, 4, 4)
         residual[miss] = np.linalg.norm(F[:, :3, 3] - T[miss, :3, 3], axis=1)
-        cos = (np.einsum("nij,nij->n", F[:, :3, :3], T[miss, :3, :3]) - 1) / 2
-        rot[miss] = np.arccos(np.clip(cos, -1, 1))
+        rot[miss] = _angle_between(F[:, :3, :3], T[miss, :3, :3])
     branches = [tuple(c[b] for c in cols) for b in range(B)]
     singular = np.full(N, "", dtype=object)
     for n in np.flatnonzero(np.any([m for m, _ in notes], axis=0)):
@@ -287,6 +295,12 @@ def _finish(geom, thetas, reach, dup, names, lim, T, single, why, notes, tree_na
     else:
         result.names = list(names)
     return result
+
+
+def _angle_between(Ra, Rb):
+    """The angle (rad) of ``Raᵀ Rb``: ``‖Ra − Rb‖_F = 2√2 sin(θ/2)``, exact for small angles too (unlike acos)."""
+    diff = np.linalg.norm((Ra - Rb).reshape(len(Ra), -1), axis=1)
+    return 2 * np.arcsin(np.clip(diff / (2 * math.sqrt(2)), 0, 1))
 
 
 def _note(mask, text):
@@ -444,7 +458,7 @@ def puma560(target, table=None, limits=None, tool=None):
                    np.where(~reach_e.any(axis=0), "the wrist centre is out of reach (farther than the arm "
                                                   "stretches or nearer than it folds)",
                             "no branch reaches the target within the joint limits"))
-    return _finish(geom, thetas, reach, dup, _PUMA_NAMES, lim, T, not batch, why.astype(object), notes,
+    return _finish(geom, thetas, reach, dup, _PUMA_NAMES, _PUMA_PAIRS, lim, T, not batch, why.astype(object), notes,
                    "Puma 560")
 
 
@@ -585,4 +599,4 @@ def ur5(target, table=None, limits=None, tool=None):
                    np.where(~(reach_e & reach_s).any(axis=0),
                             "the wrist (p4) is out of reach: farther than the arm stretches or nearer than it folds",
                             "no branch reaches the target within the joint limits"))
-    return _finish(geom, thetas, reach, dup, _UR_NAMES, lim, T, not batch, why.astype(object), notes, "UR")
+    return _finish(geom, thetas, reach, dup, _UR_NAMES, _UR_PAIRS, lim, T, not batch, why.astype(object), notes, "UR")
