@@ -49,7 +49,7 @@ import numpy as np
 from .. import dh as _dh
 from ..transforms import invert_transform
 from ..tree import KinematicTree
-from ._angles import TOL, check_limits, fit, wrap
+from ._angles import TOL, TWO_PI, check_limits, fit, wrap
 from .planar import C2_TOL, two_link_branches
 from .result import IKResult
 
@@ -72,9 +72,11 @@ _PUMA_NAMES = tuple(f"{s}-{e}-{w}" for s in ("left", "right") for e in ("up", "d
 _UR_NAMES = tuple(f"{s}-wrist_{w}-elbow_{e}" for s in ("left", "right") for w in ("up", "down")
                   for e in ("up", "down"))
 # the branches' sign choices, one column per branch (order of the names above)
-_S = np.repeat([1.0, -1.0], 4)[:, None]  # shoulder: left +1, right −1
-_M = np.tile(np.repeat([1.0, -1.0], 2), 2)[:, None]  # middle choice: Puma elbow up / UR wrist up: +1
-_L = np.tile([1.0, -1.0], 4)[:, None]  # last choice: Puma noflip / UR elbow up: +1
+# the branches' sign choices on axes (shoulder, middle, last, target): each step's arrays take only the
+# axes it depends on (θ1 is (2, 1, 1, N)), and (2, 2, 2, N) flattened is the order of the names above
+_S = np.array([1.0, -1.0]).reshape(2, 1, 1, 1)  # shoulder: left +1, right −1
+_M = np.array([1.0, -1.0]).reshape(1, 2, 1, 1)  # middle choice: Puma elbow up / UR wrist up: +1
+_L = np.array([1.0, -1.0]).reshape(1, 1, 2, 1)  # last choice: Puma noflip / UR elbow up: +1
 
 
 def _pairs(*masks):
@@ -200,10 +202,13 @@ def _poses(target, name):
     batch = T.ndim == 3
     T = T if batch else T[None]
     R = T[:, :3, :3]
-    if not np.allclose(R @ np.swapaxes(R, 1, 2), np.eye(3), atol=1e-6, rtol=0) or np.any(np.linalg.det(R) < 0):
+    # R·Rᵀ = I and det R = +1 (the third row is the cross product of the first two), in three reductions
+    off = np.abs(R @ np.swapaxes(R, 1, 2) - np.eye(3)).max()
+    det_ok = np.einsum("ni,ni->n", np.cross(R[:, 0], R[:, 1]), R[:, 2]) > 0
+    if not (off <= 1e-6 and det_ok.all()):
         raise ValueError(f"{name} is not a rigid transform: its 3x3 part is not a rotation (R·Rᵀ ≠ I or det R < 0); "
                          f"build it from kinelib's rot_x/rot_y/rot_z and translate, or re-orthonormalise it")
-    if not np.allclose(T[:, 3], [0, 0, 0, 1], atol=1e-9, rtol=0):
+    if np.abs(T[:, 3] - (0.0, 0.0, 0.0, 1.0)).max() > 1e-9:
         raise ValueError(f"{name} is not a rigid transform: its bottom row is not [0, 0, 0, 1]")
     return T, batch
 
@@ -236,65 +241,81 @@ def _shoulder(px, py, D, sign, zero):
     phi = np.where(on_axis, zero, np.arctan2(py, px))
     s = np.arcsin(ratio)
     theta1 = phi + np.where(sign > 0, math.pi - s, s)
-    return theta1, reach & np.ones_like(theta1, dtype=bool), coincide, on_axis
+    return theta1, reach, coincide, on_axis
 
 
-def _fit_joint(theta, lim):
-    """``theta`` wrapped to (−π, π] when that is inside ``lim``, else shifted by 2π into it (ok False: none)."""
-    t = wrap(theta)
-    if lim is None:
-        return t, np.ones(t.shape, dtype=bool)
+def _wrap(theta):
+    """:func:`kinelib.ik.wrap_angle` for the finite angles made here: θ + 2π⌊(π − θ)/2π⌋ in (−π, π]."""
+    return theta + TWO_PI * np.floor((math.pi - theta) * (1 / TWO_PI))
+
+
+def _flat(a, N):
+    """An array on the (shoulder, middle, last, target) axes as (8, N): one row per branch."""
+    return np.broadcast_to(a, (2, 2, 2, N)).reshape(8, N)
+
+
+def _any_branch(a, N):
+    """(N,): where any branch of an array on the branch axes holds."""
+    return np.asarray(a).reshape(-1, N).any(axis=0)
+
+
+def _fit_joint(t, lim):
+    """A wrapped angle ``t`` as it is when inside ``lim``, else shifted by 2π into it (ok False: none)."""
     inside = (t >= lim[0] - TOL) & (t <= lim[1] + TOL)
-    shifted, ok = fit(theta, lim)
+    shifted, ok = fit(t, lim)
     return np.where(inside, np.clip(t, *lim), shifted), inside | ok
 
 
 def _finish(geom, thetas, reach, dup, names, pairs, lim, T, single, why, notes, tree_name):
     """IKResult from the DH angles (B, N) of each joint: offsets off, limits, duplicates, q, residuals."""
-    B, N = thetas[0].shape
-    cols, valid = [], reach.copy()
-    for i in range(6):
-        q, ok = _fit_joint(thetas[i] - geom["offset"][i], lim[i])
-        cols.append(q)
-        valid &= ok
+    N = len(T)
+    C = _wrap(np.stack([_flat(t, N) for t in thetas]) - geom["offset"][:, None, None])  # (6, 8, N)
+    B = 8
+    valid = _flat(reach & ~dup, N).copy()
+    for i, li in enumerate(lim):
+        if li is not None:
+            C[i], ok = _fit_joint(C[i], li)
+            valid &= ok
     # one solution listed once: a branch equal to an earlier valid one (a singular case) is dropped.  Only
     # the pairs that can meet are compared (chains of them cover the rest): 16 of the 28.
-    valid &= ~dup
-    C = np.stack(cols)
     a_idx, b_idx = pairs
-    same = np.all(np.abs(wrap(C[:, b_idx] - C[:, a_idx])) <= SAME, axis=0) & valid[a_idx]
+    same = (np.abs(_wrap(C[:, b_idx] - C[:, a_idx])).max(axis=0) <= SAME) & valid[a_idx] & valid[b_idx]
     if same.any():
         drop = np.zeros_like(valid)
         for k in np.flatnonzero(same.any(axis=1)):
             drop[b_idx[k]] |= same[k]
         valid &= ~drop
     any_valid = valid.any(axis=0)
-    first = np.argmax(valid, axis=0)
-    q = {}
-    for i, joint in enumerate(JOINTS):
-        chosen = np.take_along_axis(cols[i], first[None], 0)[0]
-        fallback = cols[i][0] if lim[i] is None else np.clip(cols[i][0], *lim[i])
-        q[joint] = np.where(any_valid, chosen, fallback)
+    # q: the first valid branch; else branch 0, clipped onto the limits
+    first = np.where(any_valid, np.argmax(valid, axis=0), 0)
+    Q = C[:, first, np.arange(N)]  # (6, N)
+    for i, li in enumerate(lim):
+        if li is not None:
+            Q[i] = np.clip(Q[i], *li)
     residual = np.zeros(N)
     rot = np.zeros(N)
     miss = ~any_valid
     if miss.any():  # exact branches reach the target; measure the others by the tree's FK
         tree = _tree(_key(geom["table"]), tree_name)
-        F = tree.transform("flange", "base", {j: q[j][miss] for j in JOINTS}, limits="ignore").reshape(-1, 4, 4)
+        F = tree.transform("flange", "base", {j: Q[i, miss] for i, j in enumerate(JOINTS)},
+                           limits="ignore").reshape(-1, 4, 4)
         residual[miss] = np.linalg.norm(F[:, :3, 3] - T[miss, :3, 3], axis=1)
         rot[miss] = _angle_between(F[:, :3, :3], T[miss, :3, :3])
-    branches = [tuple(c[b] for c in cols) for b in range(B)]
     singular = np.full(N, "", dtype=object)
-    for n in np.flatnonzero(np.any([m for m, _ in notes], axis=0)):
-        singular[n] = "; ".join(text for m, text in notes if m[n])
-    result = IKResult.from_branches(branches, valid, q, residual, why, single=single,
-                                    orientation_residual=rot, singular=singular)
-    if single:
-        result.names = [n for n, ok in zip(names, valid[:, 0]) if ok]
-        result.singular = result.singular or None
-    else:
-        result.names = list(names)
-    return result
+    flagged = np.any([m for m, _ in notes], axis=0)
+    if flagged.any():
+        for n in np.flatnonzero(flagged):
+            singular[n] = "; ".join(text for m, text in notes if m[n])
+    if single:  # one target: plain floats, only the valid branches (IKResult.from_branches, made directly)
+        keep = np.flatnonzero(valid[:, 0])
+        ok = bool(any_valid[0])
+        return IKResult([tuple(b) for b in C[:, keep, 0].T.tolist()], q=dict(zip(JOINTS, Q[:, 0].tolist())),
+                        success=ok, residual=float(residual[0]), orientation_residual=float(rot[0]),
+                        reason=None if ok else str(why[0]), names=[names[k] for k in keep],
+                        singular=singular[0] or None)
+    return IKResult.from_branches([tuple(C[i, b] for i in range(6)) for b in range(B)], valid,
+                                  dict(zip(JOINTS, Q)), residual, why, orientation_residual=rot,
+                                  singular=singular, names=list(names))
 
 
 def _angle_between(Ra, Rb):
@@ -409,12 +430,12 @@ def puma560(target, table=None, limits=None, tool=None):
     # 1. the wrist centre
     pw = p - d6 * R[:, :, 2]
     px, py, pz = pw[:, 0], pw[:, 1], pw[:, 2]
-    # 2. θ1, for the 8 branches (B, N)
+    # 2. θ1, for the two shoulders (2, 1, 1, N)
     theta1, reach_s, coincide_s, on_axis = _shoulder(px, py, D, _S, off[0])
     c1, s1 = np.cos(theta1), np.sin(theta1)
     # 3. θ2, θ3: the planar 2-link arm in joint 2's plane
     x1 = px * c1 + py * s1
-    y1 = np.broadcast_to(pz - d1, x1.shape)
+    y1 = pz - d1
     L2 = math.hypot(a3, d4)
     beta = math.atan2(d4, a3)
     ((t2p, t3p), (t2m, t3m)), reach_e = two_link_branches(x1, y1, a2, L2)
@@ -446,16 +467,16 @@ def puma560(target, table=None, limits=None, tool=None):
     notes = [
         _note(on_axis, "shoulder: the wrist centre is on joint 1's axis, θ1 is free (a continuum): q1 fixed at 0, "
                        "the left branches (the same family) dropped"),
-        _note(coincide_s & reach_s[0] & ~on_axis, "shoulder: the wrist centre is exactly d2 + d3 from joint 1's axis, "
+        _note(coincide_s & reach_s & ~on_axis, "shoulder: the wrist centre is exactly d2 + d3 from joint 1's axis, "
                                         "left and right coincide (listed once)"),
-        _note((coincide_e & reach_e).any(axis=0), "elbow: stretched or folded, up and down coincide (listed once)"),
-        _note((wrist_singular & reach).any(axis=0), "wrist: θ5 = 0 (or π), axes 4 and 6 in line, only θ4 + θ6 is "
+        _note(_any_branch(coincide_e & reach_e, N), "elbow: stretched or folded, up and down coincide (listed once)"),
+        _note(_any_branch(wrist_singular & reach, N), "wrist: θ5 = 0 (or π), axes 4 and 6 in line, only θ4 + θ6 is "
                                                     "determined: q4 fixed at 0, the flipped wrist (the same "
                                                     "family) dropped"),
     ]
-    why = np.where(~reach_s[0], f"the wrist centre is nearer to joint 1 than the shoulder offset allows "
+    why = np.where(~reach_s, f"the wrist centre is nearer to joint 1 than the shoulder offset allows "
                                 f"(d2 + d3 = {abs(D):.6g} mm)",
-                   np.where(~reach_e.any(axis=0), "the wrist centre is out of reach (farther than the arm "
+                   np.where(~_any_branch(reach_e, N), "the wrist centre is out of reach (farther than the arm "
                                                   "stretches or nearer than it folds)",
                             "no branch reaches the target within the joint limits"))
     return _finish(geom, thetas, reach, dup, _PUMA_NAMES, _PUMA_PAIRS, lim, T, not batch, why.astype(object), notes,
@@ -544,6 +565,7 @@ def ur5(target, table=None, limits=None, tool=None):
     geom = _ur_geometry(_key(_dh.UR5_STANDARD_DH if table is None else table))
     lim = check_limits(limits, 6)
     T, batch = _flange(target, tool)
+    N = len(T)
     R, p = T[:, :3, :3], T[:, :3, 3]
     d1, D, a2, a3, d5, d6, off = (geom[k] for k in ("d1", "D", "a2", "a3", "d5", "d6", "offset"))
     X, Y, Z = R[:, :, 0], R[:, :, 1], R[:, :, 2]
@@ -553,7 +575,7 @@ def ur5(target, table=None, limits=None, tool=None):
     c1, s1 = np.cos(theta1), np.sin(theta1)
     # 2. θ5
     c5 = Z[:, 0] * s1 - Z[:, 1] * c1
-    s5 = np.hypot(Z[:, 0] * c1 + Z[:, 1] * s1, np.broadcast_to(Z[:, 2], c1.shape))
+    s5 = np.hypot(Z[:, 0] * c1 + Z[:, 1] * s1, Z[:, 2])
     wrist_singular = s5 <= SINGULAR
     s5 = np.where(wrist_singular, 0.0, s5) * _M
     theta5 = np.arctan2(s5, c5)
@@ -569,7 +591,7 @@ def ur5(target, table=None, limits=None, tool=None):
     theta234 = np.arctan2(x4[2], x4[0] * c1 + x4[1] * s1)
     p4 = [p5[:, k] + d5 * (s6 * X[:, k] + c6 * Y[:, k]) for k in range(3)]
     u = p4[0] * c1 + p4[1] * s1
-    v = np.broadcast_to(p4[2] - d1, u.shape)
+    v = p4[2] - d1
     L1, L2 = abs(a2), abs(a3)
     ((t2p, t3p), (t2m, t3m)), reach_e = two_link_branches(u, v, L1, L2)
     # a negative length points its link the other way: θ2 = planar θ0 − π, θ23 likewise for a3
@@ -587,16 +609,16 @@ def ur5(target, table=None, limits=None, tool=None):
     notes = [
         _note(on_axis, "shoulder: p5 is on joint 1's axis, θ1 is free (a continuum): q1 fixed at 0, the left "
                        "branches (the same family) dropped"),
-        _note(coincide_s & reach_s[0] & ~on_axis, "shoulder: p5 is exactly d4 from joint 1's axis (the shoulder "
+        _note(coincide_s & reach_s & ~on_axis, "shoulder: p5 is exactly d4 from joint 1's axis (the shoulder "
                                         "singularity), left and right coincide (listed once)"),
-        _note((coincide_e & reach_e & reach_s).any(axis=0), "elbow: stretched or folded, up and down coincide "
+        _note(_any_branch(coincide_e & reach_e & reach_s, N), "elbow: stretched or folded, up and down coincide "
                                                             "(listed once)"),
-        _note((wrist_singular & reach).any(axis=0), "wrist: sin θ5 = 0, axes 2, 3, 4 and 6 parallel, θ6 is free "
+        _note(_any_branch(wrist_singular & reach, N), "wrist: sin θ5 = 0, axes 2, 3, 4 and 6 parallel, θ6 is free "
                                                     "(a continuum): q6 fixed at 0, the two wrist branches "
                                                     "coincide (listed once)"),
     ]
-    why = np.where(~reach_s[0], f"p5 is nearer to joint 1's axis than d4 allows ({abs(D):.6g} mm)",
-                   np.where(~(reach_e & reach_s).any(axis=0),
+    why = np.where(~reach_s, f"p5 is nearer to joint 1's axis than d4 allows ({abs(D):.6g} mm)",
+                   np.where(~_any_branch(reach_e & reach_s, N),
                             "the wrist (p4) is out of reach: farther than the arm stretches or nearer than it folds",
                             "no branch reaches the target within the joint limits"))
     return _finish(geom, thetas, reach, dup, _UR_NAMES, _UR_PAIRS, lim, T, not batch, why.astype(object), notes, "UR")
