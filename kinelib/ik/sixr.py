@@ -204,7 +204,7 @@ def _poses(target, name):
     R = T[:, :3, :3]
     # R·Rᵀ = I and det R = +1 (the third row is the cross product of the first two), in three reductions
     off = np.abs(R @ np.swapaxes(R, 1, 2) - np.eye(3)).max()
-    det_ok = np.einsum("ni,ni->n", np.cross(R[:, 0], R[:, 1]), R[:, 2]) > 0
+    det_ok = np.linalg.det(R) > 0
     if not (off <= 1e-6 and det_ok.all()):
         raise ValueError(f"{name} is not a rigid transform: its 3x3 part is not a rotation (R·Rᵀ ≠ I or det R < 0); "
                          f"build it from kinelib's rot_x/rot_y/rot_z and translate, or re-orthonormalise it")
@@ -269,22 +269,26 @@ def _fit_joint(t, lim):
 def _finish(geom, thetas, reach, dup, names, pairs, lim, T, single, why, notes, tree_name):
     """IKResult from the DH angles (B, N) of each joint: offsets off, limits, duplicates, q, residuals."""
     N = len(T)
-    C = _wrap(np.stack([_flat(t, N) for t in thetas]) - geom["offset"][:, None, None])  # (6, 8, N)
+    C = _wrap(np.stack(np.broadcast_arrays(*thetas, np.empty((2, 2, 2, N)))[:6]).reshape(6, 8, N)
+              - geom["offset"][:, None, None])  # (6, 8, N)
     B = 8
     valid = _flat(reach & ~dup, N).copy()
     for i, li in enumerate(lim):
         if li is not None:
             C[i], ok = _fit_joint(C[i], li)
             valid &= ok
-    # one solution listed once: a branch equal to an earlier valid one (a singular case) is dropped.  Only
-    # the pairs that can meet are compared (chains of them cover the rest): 16 of the 28.
-    a_idx, b_idx = pairs
-    same = (np.abs(_wrap(C[:, b_idx] - C[:, a_idx])).max(axis=0) <= SAME) & valid[a_idx] & valid[b_idx]
-    if same.any():
-        drop = np.zeros_like(valid)
+    # one solution listed once: a branch equal to an earlier valid one is dropped.  Branches meet only in
+    # the singular cases (the targets with a note), and only the pairs that can meet are compared (16 of
+    # the 28; chains of them cover the rest)
+    flagged = np.flatnonzero(np.any([m for m, _ in notes], axis=0))
+    if flagged.size:
+        a_idx, b_idx = pairs
+        Cf, Vf = C[:, :, flagged], valid[:, flagged]
+        same = (np.abs(_wrap(Cf[:, b_idx] - Cf[:, a_idx])).max(axis=0) <= SAME) & Vf[a_idx] & Vf[b_idx]
+        drop = np.zeros_like(Vf)
         for k in np.flatnonzero(same.any(axis=1)):
             drop[b_idx[k]] |= same[k]
-        valid &= ~drop
+        valid[:, flagged] &= ~drop
     any_valid = valid.any(axis=0)
     # q: the first valid branch; else branch 0, clipped onto the limits
     first = np.where(any_valid, np.argmax(valid, axis=0), 0)
@@ -302,10 +306,8 @@ def _finish(geom, thetas, reach, dup, names, pairs, lim, T, single, why, notes, 
         residual[miss] = np.linalg.norm(F[:, :3, 3] - T[miss, :3, 3], axis=1)
         rot[miss] = _angle_between(F[:, :3, :3], T[miss, :3, :3])
     singular = np.full(N, "", dtype=object)
-    flagged = np.any([m for m, _ in notes], axis=0)
-    if flagged.any():
-        for n in np.flatnonzero(flagged):
-            singular[n] = "; ".join(text for m, text in notes if m[n])
+    for n in flagged:
+        singular[n] = "; ".join(text for m, text in notes if m[n])
     if single:  # one target: plain floats, only the valid branches (IKResult.from_branches, made directly)
         keep = np.flatnonzero(valid[:, 0])
         ok = bool(any_valid[0])
