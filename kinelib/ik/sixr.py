@@ -459,11 +459,12 @@ def puma560(target, table=None, limits=None, tool=None):
     sb = np.hypot(M0[2], M1[2])
     wrist_singular = sb <= SINGULAR
     a = np.where(wrist_singular, off[3], np.arctan2(M1[2], M0[2]))
-    a = np.where(_L > 0, a, a + math.pi)
     ca, sa = np.cos(a), np.sin(a)
     b = np.arctan2(ca * M0[2] + sa * M1[2], M2[2])
     c = np.arctan2(-sa * M0[0] + ca * M1[0], -sa * M0[1] + ca * M1[1])
-    thetas = [theta1, theta2, theta3, a, -b, c]
+    # the flipped wrist, θ4 + π: cos and sin of it change sign, so θ5 → −θ5 and θ6 → θ6 + π
+    flip = _L < 0
+    thetas = [theta1, theta2, theta3, a + flip * math.pi, np.where(flip, b, -b), c + flip * math.pi]
     reach = reach_s & reach_e
     dup = ((_S > 0) & on_axis) | ((_L < 0) & wrist_singular)
     notes = [
@@ -575,25 +576,27 @@ def ur5(target, table=None, limits=None, tool=None):
     p5 = p - d6 * Z
     theta1, reach_s, coincide_s, on_axis = _shoulder(p5[:, 0], p5[:, 1], D, _S, off[0])
     c1, s1 = np.cos(theta1), np.sin(theta1)
-    # 2. θ5
+    # 2. θ5 (wrist up: sin θ5 ≥ 0; down: θ5 → −θ5)
     c5 = Z[:, 0] * s1 - Z[:, 1] * c1
     s5 = np.hypot(Z[:, 0] * c1 + Z[:, 1] * s1, Z[:, 2])
     wrist_singular = s5 <= SINGULAR
-    s5 = np.where(wrist_singular, 0.0, s5) * _M
+    s5 = np.where(wrist_singular, 0.0, s5)
     theta5 = np.arctan2(s5, c5)
-    # 3. θ6 (free where sin θ5 = 0: q6 = 0)
+    # 3. θ6 (free where sin θ5 = 0: q6 = 0); wrist down: sin θ5's sign flips θ6 by π
     xz1 = X[:, 0] * s1 - X[:, 1] * c1
     yz1 = Y[:, 0] * s1 - Y[:, 1] * c1
-    sign5 = np.where(s5 < 0, -1.0, 1.0)
-    theta6 = np.where(wrist_singular, off[5], np.arctan2(-yz1 * sign5, xz1 * sign5))
-    c5, s5 = np.cos(theta5), np.sin(theta5)
+    theta6 = np.where(wrist_singular, off[5], np.arctan2(-yz1, xz1))
     c6, s6 = np.cos(theta6), np.sin(theta6)
-    # 4. θ2 + θ3 + θ4 from x4, θ2, θ3 from p4
+    down = (_M < 0) & ~wrist_singular  # (2, 2, 1, N): where the down branch differs from the up one
+    sign = np.where(down, -1.0, 1.0)
+    # 4. θ2 + θ3 + θ4 from x4 (the down branch's x4 is −x4), θ2, θ3 from p4 = p5 + d5 (sin θ6 x + cos θ6 y)
     x4 = [c5 * (c6 * X[:, k] - s6 * Y[:, k]) - s5 * Z[:, k] for k in range(3)]
-    theta234 = np.arctan2(x4[2], x4[0] * c1 + x4[1] * s1)
-    p4 = [p5[:, k] + d5 * (s6 * X[:, k] + c6 * Y[:, k]) for k in range(3)]
-    u = p4[0] * c1 + p4[1] * s1
-    v = p4[2] - d1
+    theta234 = np.arctan2(x4[2], x4[0] * c1 + x4[1] * s1) + down * math.pi
+    w = [s6 * X[:, k] + c6 * Y[:, k] for k in range(3)]
+    u = p5[:, 0] * c1 + p5[:, 1] * s1 + (d5 * sign) * (w[0] * c1 + w[1] * s1)
+    v = (p5[:, 2] - d1) + (d5 * sign) * w[2]
+    theta5 = np.where(_M < 0, -theta5, theta5)
+    theta6 = theta6 + down * math.pi
     L1, L2 = abs(a2), abs(a3)
     ((t2p, t3p), (t2m, t3m)), reach_e = two_link_branches(u, v, L1, L2)
     # a negative length points its link the other way: θ2 = planar θ0 − π, θ23 likewise for a3
