@@ -9,8 +9,9 @@ default, looked up when called), so FK and IK cannot disagree about the robot.
 (joints ``J1`` .. ``J6``, tool frame ``flange``), the FK the tests check every
 answer with.
 
-:func:`puma560` (Pieper 1968; Craig, *Introduction to Robotics*, §4.6-4.7;
-Siciliano et al., *Robotics*, §2.12.6): the last three axes meet in a point,
+:func:`puma560` (Pieper 1968; Craig, *Introduction to Robotics*, 3rd ed., §4.7
+Pieper's solution, §4.8 the PUMA 560; Siciliano et al., *Robotics*, 2009,
+§2.12.2 and §2.12.5; Lynch & Park, *Modern Robotics*, §6.1.1): the last three axes meet in a point,
 the wrist centre, so the position problem and the orientation problem come
 apart.  The wrist centre fixes the first three joints (θ1 from the shoulder
 offset, θ2 and θ3 from the planar 2-link arm of the lecture "Solving the 2-Link
@@ -64,14 +65,13 @@ PUMA560_LIMITS = tuple((math.radians(lo), math.radians(hi)) for lo, hi in
 #: The UR5's joint limits (rad): ±360° on every joint (Universal Robots, UR5 technical specifications).
 UR5_LIMITS = ((-2 * math.pi, 2 * math.pi),) * 6
 
-SINGULAR = 1e-10  # sin θ5 (or a distance ratio) below this: the singular case, handled as documented
+SINGULAR = 1e-10  # |sin θ5| below this: the wrist singularity, handled as documented
 SAME = 1e-9  # rad: branches whose joints all agree this well are one solution, listed once
 ON_AXIS = 1e-9  # mm: a point this close to joint 1's axis is on it
 
 _PUMA_NAMES = tuple(f"{s}-{e}-{w}" for s in ("left", "right") for e in ("up", "down") for w in ("noflip", "flip"))
 _UR_NAMES = tuple(f"{s}-wrist_{w}-elbow_{e}" for s in ("left", "right") for w in ("up", "down")
                   for e in ("up", "down"))
-# the branches' sign choices, one column per branch (order of the names above)
 # the branches' sign choices on axes (shoulder, middle, last, target): each step's arrays take only the
 # axes it depends on (θ1 is (2, 1, 1, N)), and (2, 2, 2, N) flattened is the order of the names above
 _S = np.array([1.0, -1.0]).reshape(2, 1, 1, 1)  # shoulder: left +1, right −1
@@ -183,8 +183,8 @@ def sixr_tree(table, name="6R arm", limits=None):
         parent = joint
     d, theta, r, alpha = rows[6]
     tree.add_frame("flange", parent, d=d, theta=theta, r=r, alpha=alpha, description="standard DH frame 6")
-    # standard_to_tree keeps each row's θ (the joint offset) in the row that places the *next* joint; the
-    # tree's rows are exactly chain_fk's, so q_i here is the table's q_i
+    # row i's θ (the joint offset) turns the frame right after joint i: RotZ(q_i)·RotZ(θ_i) = RotZ(θ_i + q_i),
+    # so the tree's q_i is the table's q_i
     return tree
 
 
@@ -335,10 +335,11 @@ def _note(mask, text):
 def puma560(target, table=None, limits=None, tool=None):
     """Every joint setting putting a Puma 560's flange at a pose: Pieper's decoupling, up to 8 branches.
 
-    Craig, *Introduction to Robotics* (3rd ed.), §4.6-4.7 (the Puma 560's
-    solution); Siciliano et al., *Robotics* (2009), §2.12.6 (the spherical
-    wrist); Lynch & Park, *Modern Robotics* (2017), §6.1.1; Paul and Zhang
-    (1986) for the configuration names.
+    Craig, *Introduction to Robotics* (3rd ed.), §4.7 (Pieper's solution) and
+    §4.8 (the PUMA 560); Siciliano et al., *Robotics* (2009), §2.12.2
+    (manipulators with a spherical wrist) and §2.12.5 (the wrist); Lynch &
+    Park, *Modern Robotics* (2017), §6.1.1; Paul and Zhang (1986) for the
+    configuration names.
 
     1. Wrist centre: the last three axes meet at frame 4's origin,
        ``p_w = p − d6 z`` (p, z the target's position and approach axis).
@@ -534,8 +535,10 @@ def ur5(target, table=None, limits=None, tool=None):
           the shoulder);
         - ``wrist_up`` / ``wrist_down``: θ5 ≥ 0 / ≤ 0 in step 2;
         - ``elbow_up`` / ``elbow_down``: on the left shoulder θ3's sign
-          matches sign(a2·a3) / is opposite (the elbow above / below the
-          shoulder-wrist line when the arm reaches out); mirrored on the right.
+          is sign(a2·a3) / the opposite, mirrored on the right; that is the
+          elbow above / below the line from the shoulder to p4 (frame 3's
+          origin) whenever p4 is on the same side of the shoulder as p5 (x1's
+          sign, the usual case; on the other side the names swap).
 
         Otherwise as :func:`puma560` (``q``, ``reason``, ``residual``,
         ``orientation_residual``, ``valid`` for batches, ``.singular``):

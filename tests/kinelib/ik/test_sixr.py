@@ -114,6 +114,30 @@ def test_the_branch_of_q_has_q_s_name(arm):
             assert (wrap_angle(q[4]) >= 0) == ("wrist_up" in rest)
 
 
+@pytest.mark.parametrize("arm", ["puma560", "ur5"])
+def test_elbow_up_is_the_elbow_above_the_shoulder_wrist_line(arm):
+    # in joint 2's plane (x1, z): the elbow a2 (cos θ2, sin θ2) above the line from the shoulder to the
+    # wrist point w (Puma: the wrist centre; UR: p4, frame 3's origin) ⇔ (w × e) / w_x > 0
+    solver, table = ARMS[arm]
+    tree = sixr_tree(table)
+    rng = np.random.default_rng(199)
+    checked = 0
+    for q in random_q(rng, 40):
+        T = fk(table, q)
+        p5 = T[:3, 3] - table[5][0] * T[:3, 2]
+        for name, b in zip(*(lambda r: (r.names, list(r)))(solver(T, table=table))):
+            c1, s1 = math.cos(b[0]), math.sin(b[0])
+            point = p5 if arm == "puma560" else tree.position("J4", dict(zip(JOINTS, b)), limits="ignore")
+            w = (point[0] * c1 + point[1] * s1, point[2] - table[0][0])
+            e = (table[1][2] * math.cos(b[1]), table[1][2] * math.sin(b[1]))
+            above = (w[0] * e[1] - w[1] * e[0]) / w[0] > 0
+            up = "-up-" in name or "elbow_up" in name
+            same_side = (w[0] < 0) == (p5[0] * c1 + p5[1] * s1 < 0)
+            assert (above == up) == (same_side or arm == "puma560"), (name, b)
+            checked += 1
+    assert checked >= 200
+
+
 @pytest.mark.parametrize("arm", list(ARMS))
 def test_batch_equals_one_target_at_a_time(arm):
     solver, table = ARMS[arm]
