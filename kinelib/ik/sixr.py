@@ -452,16 +452,14 @@ def puma560(target, table=None, limits=None, tool=None):
     t23 = theta2 + theta3
     c23, s23 = np.cos(t23), np.sin(t23)
     u0 = [c1 * R[:, 0, j] + s1 * R[:, 1, j] for j in range(3)]
-    u1 = [-s1 * R[:, 0, j] + c1 * R[:, 1, j] for j in range(3)]
-    u2 = [R[:, 2, j] for j in range(3)]
-    M0 = [c23 * u0[j] + s23 * u2[j] for j in range(3)]
-    M1 = u1
-    M2 = [-s23 * u0[j] + c23 * u2[j] for j in range(3)]
+    M1 = [-s1 * R[:, 0, j] + c1 * R[:, 1, j] for j in range(3)]
+    M0 = [c23 * u0[j] + s23 * R[:, 2, j] for j in range(3)]
+    M22 = -s23 * u0[2] + c23 * R[:, 2, 2]  # the only entry of M's last row needed
     sb = np.hypot(M0[2], M1[2])
     wrist_singular = sb <= SINGULAR
     a = np.where(wrist_singular, off[3], np.arctan2(M1[2], M0[2]))
     ca, sa = np.cos(a), np.sin(a)
-    b = np.arctan2(ca * M0[2] + sa * M1[2], M2[2])
+    b = np.arctan2(ca * M0[2] + sa * M1[2], M22)
     c = np.arctan2(-sa * M0[0] + ca * M1[0], -sa * M0[1] + ca * M1[1])
     # the flipped wrist, θ4 + π: cos and sin of it change sign, so θ5 → −θ5 and θ6 → θ6 + π
     flip = _L < 0
