@@ -203,12 +203,12 @@ def _poses(target, name):
     T = T if batch else T[None]
     R = T[:, :3, :3]
     # R·Rᵀ = I and det R = +1 (the third row is the cross product of the first two), in three reductions
-    off = np.abs(R @ np.swapaxes(R, 1, 2) - np.eye(3)).max()
+    off = np.abs(R @ np.swapaxes(R, 1, 2) - np.eye(3)).max(initial=0.0)
     det_ok = np.linalg.det(R) > 0
     if not (off <= 1e-6 and det_ok.all()):
         raise ValueError(f"{name} is not a rigid transform: its 3x3 part is not a rotation (R·Rᵀ ≠ I or det R < 0); "
                          f"build it from kinelib's rot_x/rot_y/rot_z and translate, or re-orthonormalise it")
-    if np.abs(T[:, 3] - (0.0, 0.0, 0.0, 1.0)).max() > 1e-9:
+    if np.abs(T[:, 3] - (0.0, 0.0, 0.0, 1.0)).max(initial=0.0) > 1e-9:
         raise ValueError(f"{name} is not a rigid transform: its bottom row is not [0, 0, 0, 1]")
     return T, batch
 
@@ -256,7 +256,8 @@ def _flat(a, N):
 
 def _any_branch(a, N):
     """(N,): where any branch of an array on the branch axes holds."""
-    return np.asarray(a).reshape(-1, N).any(axis=0)
+    a = np.asarray(a)
+    return a.reshape(a.size // N if N else 1, N).any(axis=0)
 
 
 def _fit_joint(t, lim):

@@ -158,6 +158,12 @@ def test_batch_equals_one_target_at_a_time(arm):
         assert batch.residual[i] == pytest.approx(one.residual, abs=1e-9)
 
 
+@pytest.mark.parametrize("solver", [puma560, ur5])
+def test_an_empty_batch_gives_an_empty_answer(solver):
+    r = solver(np.zeros((0, 4, 4)))
+    assert r.batch and r.valid.shape == (8, 0) and r.success.shape == (0,) and r.q["J1"].shape == (0,)
+
+
 def test_tool_frame():
     rng = np.random.default_rng(193)
     tool = np.eye(4)
