@@ -381,7 +381,8 @@ def puma560(target, table=None, limits=None, tool=None):
         (Robotics Toolbox's ``ikine_a`` configurations "lun" .. "rdf"):
 
         - ``left`` / ``right``: the wrist centre on the −x1 / +x1 side of the
-          shoulder (x1 joint 2's x axis at θ2 = 0), θ1 from the + / − sign above;
+          shoulder (x1: the x axis of DH frame 1), θ1 = φ + π − asin(D/ρ) /
+          φ + asin(D/ρ);
         - ``up`` / ``down``: the elbow above / below the line from shoulder to
           wrist centre;
         - ``noflip`` / ``flip``: θ5 ≤ 0 / ≥ 0 (θ4 and θ4 + π).
@@ -531,7 +532,7 @@ def ur5(target, table=None, limits=None, tool=None):
         (shoulder, wrist, elbow):
 
         - ``left`` / ``right``: + / − in step 1 (p5 on the −x1 / +x1 side of
-          the shoulder);
+          the shoulder, x1 the x axis of DH frame 1);
         - ``wrist_up`` / ``wrist_down``: θ5 ≥ 0 / ≤ 0 in step 2;
         - ``elbow_up`` / ``elbow_down``: on the left shoulder θ3's sign
           is sign(a2·a3) / the opposite, mirrored on the right; that is the
