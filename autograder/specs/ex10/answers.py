@@ -223,6 +223,11 @@ def poe_fk_space_degrees(M, screws, thetas):
     return _product(screws, thetas, degrees=True) @ np.asarray(M, dtype=float)
 
 
+@WRONG("poe_fk_space", "M left out")
+def poe_fk_space_no_m(M, screws, thetas):
+    return _product(screws, thetas)
+
+
 @WRONG("poe_fk_body", "space form (M last)")
 def poe_fk_body_m_last(M, screws, thetas):
     return _product(screws, thetas) @ np.asarray(M, dtype=float)
@@ -254,11 +259,20 @@ def wrist_centre_row(T, d6):
     return T[:3, 3] - d6 * T[2, :3]
 
 
+@WRONG("wrist_centre", "the base's z for the flange's")
+def wrist_centre_base_z(T, d6):
+    T = np.asarray(T, dtype=float)
+    return T[:3, 3] - np.array([0.0, 0.0, d6])
+
+
 # ----------------------------------------------------------------------------- wrong versions: the Puma's arm
 
 
-def _arm(pc, shoulders=(0, 1), elbows=(1, -1), offset=D3, a3=A3, degrees=False):
-    """The Puma's (θ1, θ2, θ3) for the wrist centre ``pc``, the slip an argument."""
+def _arm(pc, shoulders=(0, 1), elbows=(1, -1), offset=None, a3=None, degrees=False, mirrored=False):
+    """The Puma's (θ1, θ2, θ3) for the wrist centre ``pc``, the slip an argument (``offset`` and ``a3`` default
+    to D3 and A3, read in the body so that the pasted chunk carries them)."""
+    offset = D3 if offset is None else offset
+    a3 = A3 if a3 is None else a3
     x, y, z = (float(c) for c in pc)
     rho, phi = math.hypot(x, y), math.atan2(y, x)
     if rho < abs(offset) or rho == 0:
@@ -266,7 +280,8 @@ def _arm(pc, shoulders=(0, 1), elbows=(1, -1), offset=D3, a3=A3, degrees=False):
     L3, gamma = math.hypot(a3, D4), math.atan2(D4, a3)
     out = []
     for k in shoulders:
-        t1 = phi + math.asin(offset / rho) if k == 0 else phi + math.pi - math.asin(offset / rho)
+        t1 = phi + math.asin(offset / rho) if k == 0 else (
+            phi - math.asin(offset / rho) if mirrored else phi + math.pi - math.asin(offset / rho))
         x1, y1 = x * math.cos(t1) + y * math.sin(t1), z - D1
         c = (x1 * x1 + y1 * y1 - A2 * A2 - L3 * L3) / (2 * A2 * L3)
         if abs(c) > 1:
@@ -301,6 +316,11 @@ def puma_arm_no_offset(pc):
 @WRONG("puma_arm_solutions", "forearm without a3")
 def puma_arm_no_a3(pc):
     return _arm(pc, a3=0.0)
+
+
+@WRONG("puma_arm_solutions", "second shoulder as φ − asin(D/ρ)")
+def puma_arm_mirrored(pc):
+    return _arm(pc, mirrored=True)
 
 
 @WRONG("puma_arm_solutions", "None for no solution")

@@ -295,6 +295,8 @@ HINTS = {
         ("product in reverse order", "the exponentials go from joint 1 (nearest the base) on the left to joint n "
          "on the right: e^[S1]θ1 e^[S2]θ2 ··· e^[Sn]θn M"),
         ("degrees", _DEGREES),
+        ("M left out", "the product of exponentials moves the zero configuration's tool pose: T = e^[S1]θ1 ··· "
+         "e^[Sn]θn M; without M you get the motion, not the pose"),
     ],
     "poe_fk_body": [
         ("space form (M last)", "the body form puts M first: T = M e^[B1]θ1 ··· e^[Bn]θn (screws in the tool "
@@ -307,6 +309,8 @@ HINTS = {
         ("x axis for z", "the approach axis is the third column of R, T[:3, 2] (z), not the first (x)"),
         ("row for column", "the flange's z axis in base coordinates is a column of R, T[:3, 2]; the row T[2, :3] "
          "is the base's z in flange coordinates"),
+        ("the base's z for the flange's", "the wrist centre is d6 back along the flange's own approach axis, "
+         "T[:3, 2], not straight down the base's z: p − d6·(0, 0, 1) holds only for a flange pointing up"),
     ],
     "puma_arm_solutions": [
         ("only one shoulder branch", "θ1 has two solutions, the wrist centre on either side of the shoulder: "
@@ -318,6 +322,8 @@ HINTS = {
          "θ1 = atan2(y, x) holds only for d3 = 0; solve x sin θ1 − y cos θ1 = d3"),
         ("forearm without a3", "the forearm from the elbow to the wrist centre is (a3, d4), of length "
          "√(a3² + d4²), at the angle atan2(d4, a3) from x3: leaving a3 out misses by about 20 mm"),
+        ("second shoulder as φ − asin(D/ρ)", "sin(θ1 − φ) = D/ρ has the solutions θ1 − φ = asin(D/ρ) and "
+         "π − asin(D/ρ); −asin(D/ρ) solves sin(θ1 − φ) = −D/ρ, the offset on the wrong side"),
         ("None for no solution", "where the wrist centre is out of reach the task asks for [] (an empty list), "
          "not None", _none_for_empty),
     ],
