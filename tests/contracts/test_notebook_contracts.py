@@ -22,7 +22,12 @@ def _nb(path):
     return json.loads(path.read_text(encoding="utf-8"))
 
 
-@pytest.mark.parametrize("k", range(1, 10))
+def _numbers(folder):
+    """The lecture or exercise numbers NN of ``folder``'s NN_*.ipynb (each one checked, whatever exists)."""
+    return sorted({int(p.name[:2]) for p in (ROOT / folder).glob("[0-9][0-9]_*.ipynb")})
+
+
+@pytest.mark.parametrize("k", _numbers("lectures"))
 def test_lecture_has_a_picture_and_ends_with_check_yourself(k):
     (path,) = sorted((ROOT / "lectures").glob(f"{k:02d}_*.ipynb"))
     nb = _nb(path)
@@ -34,7 +39,7 @@ def test_lecture_has_a_picture_and_ends_with_check_yourself(k):
     assert "check yourself" in headings[-1].lower(), (path.name, headings[-1])
 
 
-@pytest.mark.parametrize("k", range(1, 10))
+@pytest.mark.parametrize("k", _numbers("solutions"))
 def test_exercise_and_solution_notebooks_carry_their_exercise(k):
     for folder in ("exercises", "solutions"):
         (path,) = sorted((ROOT / folder).glob(f"{k:02d}_*.ipynb"))

@@ -160,6 +160,7 @@ def test_edition_specs_keep_no_answer(edition):
     for exercise, names in {"ex05": ["fallback_two_link", "fallback_three_link", "_ik", "_two_link_branch"],
                             "ex08": ["expected_arm", "expected_head_angle", "_arm_variant"],
                             "ex09": ["expected_jacobian", "expected_gradient_descent", "expected_dls", "_J"],
+                            "ex10": ["expected_arm", "expected_wrist_centre", "_arm", "_exp6", "_product"],
                             "ex03": ["_dh", "_rz"], "ex04": ["_frames", "_box", "expected_bounding_box"]}.items():
         shipped = edition / "autograder" / "specs"
         text = "".join(p.read_text(encoding="utf-8") for p in (shipped / exercise).glob("*.py"))

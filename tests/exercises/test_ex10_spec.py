@@ -221,3 +221,11 @@ def test_mistake_is_named_on_the_public_cases(fn, k, name):
     m = SPEC.function(fn).mistakes[k]
     r = grade_in_process(SPEC, {fn: inspect.unwrap(m.wrong)}, public_only=True, seed=0)[fn]
     assert r.score < r.max_score and r.mistake == name, r.output
+
+
+def test_hidden_cases_are_seeded():
+    import json
+
+    from autograder.child import wire
+    a, b, c = (json.dumps(wire.encode(SPEC.cases(s))) for s in (0, 0, 1))
+    assert a == b and a != c

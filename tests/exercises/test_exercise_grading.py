@@ -62,7 +62,7 @@ def blank_reports(tmp_path_factory):
 
 
 def test_there_are_the_course_s_exercises():
-    assert sorted(EXERCISE_OF.values()) == [f"ex{k:02d}" for k in range(1, 10)]
+    assert sorted(EXERCISE_OF.values()) == [f"ex{k:02d}" for k in range(1, 11)]
     assert all(e in specs.available() for e in EXERCISE_OF.values())
 
 

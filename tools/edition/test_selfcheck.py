@@ -15,7 +15,7 @@ def named(name, body):
 
 
 def test_every_exercise_has_its_self_check():
-    assert EXERCISES == [f"ex{k:02d}" for k in range(1, 10)]
+    assert EXERCISES == [f"ex{k:02d}" for k in range(1, 11)]
 
 
 @pytest.mark.parametrize("exercise", EXERCISES)

@@ -19,7 +19,7 @@ The references are kinelib's (the grader trusts it): ``kinelib.velocity.manipula
 ``joint_torques`` themselves, and the 2-link Jacobians are the first two rows of ``velocity.jacobian_base``
 of ``robots.planar_arm([L1, L2])``.  kinelib has no function of ``geometric_jacobian``'s, ``tool_jacobian``'s
 or ``is_singular``'s contract (its Jacobians take a kinematic tree): those are written out in ``answers.py``
-from the formulas above, and ``tests/exercises/test_ex10_spec.py`` checks them against
+from the formulas above, and ``tests/exercises/test_ex07_spec.py`` checks them against
 ``velocity.jacobian_base`` and ``jacobian_tool`` on Calliope's arm and against hand-worked matrices.
 
 Every mistake the issue names has a wrong version and a hint: the prismatic joint's column (the revolute
