@@ -229,3 +229,55 @@ def test_hidden_cases_are_seeded():
     from autograder.child import wire
     a, b, c = (json.dumps(wire.encode(SPEC.cases(s))) for s in (0, 0, 1))
     assert a == b and a != c
+
+
+F32 = '''
+f = np.float32
+
+
+def skew(w):
+    return np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]], dtype=f)
+
+
+def twist_exp(S, theta):
+    S = np.asarray(S, dtype=f)
+    w, v, th = S[:3], S[3:], f(theta)
+    T = np.eye(4, dtype=f)
+    if not np.any(w):
+        T[:3, 3] = v * th
+        return T
+    K = skew(w)
+    T[:3, :3] = np.eye(3, dtype=f) + np.sin(th) * K + (1 - np.cos(th)) * K @ K
+    T[:3, 3] = (np.eye(3, dtype=f) * th + (1 - np.cos(th)) * K + (th - np.sin(th)) * K @ K) @ v
+    return T
+
+
+def poe_fk_space(M, screws, thetas):
+    T = np.eye(4, dtype=f)
+    for S, t in zip(screws, thetas):
+        T = T @ twist_exp(S, t)
+    return T @ np.asarray(M, dtype=f)
+
+
+def poe_fk_body(M, screws, thetas):
+    T = np.asarray(M, dtype=f)
+    for S, t in zip(screws, thetas):
+        T = T @ twist_exp(S, t)
+    return T
+
+
+def wrist_centre(T, d6):
+    T = np.asarray(T, dtype=f)
+    return T[:3, 3] - f(d6) * T[:3, 2]
+'''
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_an_honest_float32_solution_keeps_full_marks(ns, seed):
+    namespace = {"np": np}
+    exec(F32, namespace)
+    functions = {name: namespace[name] for name in ("twist_exp", "poe_fk_space", "poe_fk_body", "wrist_centre")}
+    functions["puma_arm_solutions"] = lambda pc: np.asarray(ns["puma_arm_solutions"](pc), dtype=np.float32)
+    results = grade_in_process(SPEC, functions, public_only=False, seed=seed)
+    assert all(r.score == r.max_score for r in results.values()), {k: r.output for k, r in results.items()
+                                                                    if r.score != r.max_score}

@@ -216,7 +216,29 @@ def text_arm(args, expected) -> str:
     return f"{n} distinct (θ1, θ2, θ3) each putting the wrist centre on the target, in any order, e.g. {short(expected)}"
 
 
-COMPARE_POSE = compare_pose
+def _scaled_pose(args, expected, got: Value, scale: float) -> Outcome:
+    """:func:`compare_pose` with the translation to 1e-6 of ``scale`` + |t|: the terms an honest answer adds up
+    (|v|·|θ| of each turn, M's translation) can be far larger than the result, and carry their rounding into it
+    (6e-5 mm for float32 after 6 rad about an axis 150 mm away); every known slip is off by millimetres."""
+    if isinstance(expected, Raised):
+        return compare_pose(args, expected, got)
+    t = float(np.linalg.norm(np.asarray(expected, dtype=float)[:3, 3]))
+    return compare_pose(args, expected, got, trans_tol=1e-6 * (1.0 + t + scale) / (1.0 + t))
+
+
+def compare_exp(args, expected, got: Value) -> Outcome:
+    """``twist_exp``: a 4x4 pose (:func:`_scaled_pose`, the scale |v|·(|θ| + 2))."""
+    S, theta = args
+    return _scaled_pose(args, expected, got, float(np.linalg.norm(np.asarray(S, dtype=float)[3:])) * (abs(theta) + 2))
+
+
+def compare_fk(args, expected, got: Value) -> Outcome:
+    """``poe_fk_space`` / ``poe_fk_body``: a 4x4 pose (:func:`_scaled_pose`, the scale |M's p| + Σ|vᵢ|·(|θᵢ| + 2))."""
+    M, screws, thetas = args
+    screws, thetas = np.asarray(screws, dtype=float), np.asarray(thetas, dtype=float)
+    scale = float(np.linalg.norm(np.asarray(M, dtype=float)[:3, 3]))
+    scale += float(np.sum(np.linalg.norm(screws[:, 3:], axis=1) * (np.abs(thetas) + 2))) if screws.size else 0.0
+    return _scaled_pose(args, expected, got, scale)
 
 # ----------------------------------------------------------------------------- detectors
 
