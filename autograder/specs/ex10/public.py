@@ -24,8 +24,9 @@ def puma_wrist(q123):
     """The Puma 560's wrist centre (frame 4's origin) at the arm's joint angles (θ1, θ2, θ3), by kinelib's DH."""
     from kinelib.dh import PUMA560_STANDARD_DH, dh_matrix
     T = np.eye(4)
-    for (d, offset, a, alpha), q in zip(PUMA560_STANDARD_DH[:4], [*q123, 0.0]):
-        T = T @ np.asarray(dh_matrix(d, offset + q, a, alpha), dtype=float)
+    for k, angle in enumerate((*q123, 0.0)):
+        d, theta0, a, alpha = PUMA560_STANDARD_DH[k]
+        T = T @ np.asarray(dh_matrix(d, theta0 + float(angle), a, alpha), dtype=float)
     return T[:3, 3]
 
 
