@@ -194,7 +194,7 @@ def wrist_centre(T, d6):
          named="shoulder offset left out"),
     Slip("puma_arm_solutions", "forearm is d4 alone", _arm(forearm="D4, math.pi / 2"), named="forearm without a3"),
     Slip("puma_arm_solutions", "None out of reach", _arm(empty="None", tail=" or None"),
-         named="None for no solution"),
+         named="None when out of reach"),
     Slip("puma_arm_solutions", "second shoulder as phi - asin", _arm(
         shoulders="(phi + math.asin(D3 / rho), phi - math.asin(D3 / rho))"), named="second shoulder as φ − asin(D/ρ)"),
 ]

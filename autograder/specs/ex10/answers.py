@@ -323,6 +323,6 @@ def puma_arm_mirrored(pc):
     return _arm(pc, mirrored=True)
 
 
-@WRONG("puma_arm_solutions", "None for no solution")
+@WRONG("puma_arm_solutions", "None when out of reach")
 def puma_arm_none(pc):
     return _arm(pc) or None

@@ -347,7 +347,7 @@ HINTS = {
          "√(a3² + d4²), at the angle atan2(d4, a3) from x3: leaving a3 out misses by about 20 mm"),
         ("second shoulder as φ − asin(D/ρ)", "sin(θ1 − φ) = D/ρ has the solutions θ1 − φ = asin(D/ρ) and "
          "π − asin(D/ρ); −asin(D/ρ) solves sin(θ1 − φ) = −D/ρ, the offset on the wrong side"),
-        ("None for no solution", "where the wrist centre is out of reach the task asks for [] (an empty list), "
+        ("None when out of reach", "where the wrist centre is out of reach the task asks for [] (an empty list), "
          "not None", _none_for_empty),
     ],
 }
