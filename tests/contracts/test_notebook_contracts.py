@@ -22,7 +22,7 @@ def _nb(path):
     return json.loads(path.read_text(encoding="utf-8"))
 
 
-@pytest.mark.parametrize("k", range(1, 10))
+@pytest.mark.parametrize("k", range(1, 11))
 def test_lecture_has_a_picture_and_ends_with_check_yourself(k):
     (path,) = sorted((ROOT / "lectures").glob(f"{k:02d}_*.ipynb"))
     nb = _nb(path)
