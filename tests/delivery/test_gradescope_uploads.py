@@ -328,7 +328,7 @@ def test_a_tie_of_different_files_is_no_clear_choice(tmp_path):
 
 def test_names_of_copies_and_of_exercises():
     assert [uploads.name_claim(n) for n in ("05_planar.ipynb", "ex05.py", "EX5-x.py", "Copy of 03_a.ipynb",
-                                            "10_notes.py", "2024_report.py", "mine.py", "ex01 (2).ipynb")] == \
+                                            "42_notes.py", "2024_report.py", "mine.py", "ex01 (2).ipynb")] == \
         ["ex05", "ex05", "ex05", "ex03", None, None, None, "ex01"]
     assert [uploads.is_copy(n) for n in ("a-Copy1.ipynb", "a (1).ipynb", "a copy.py", "a copy 2.py",
                                          "Copy of a.ipynb", "a_copy.py", "a.ipynb", "copyist.py")] == \

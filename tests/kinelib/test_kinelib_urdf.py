@@ -8,6 +8,7 @@ from ``reference/robots.md``; hand-computed one-joint robots (Rodrigues' rotatio
 order, mimic); and every refusal, each naming the element."""
 
 import importlib.util
+import re
 import json
 import pathlib
 import xml.etree.ElementTree as ET
@@ -177,7 +178,14 @@ class TestCalliope:
         spec = importlib.util.spec_from_file_location("calliope_urdf", ROOT / "tools" / "calliope_urdf.py")
         module = importlib.util.module_from_spec(spec)
         spec.loader.exec_module(module)
-        assert module.urdf() == (DATA / "calliope.urdf").read_text(encoding="utf-8")
+        # The same text, numbers to 1e-12: the script's trigonometry may differ in the last bit on
+        # another CPU (the committed file was written on one; Prescott's kernel printed 4625997165
+        # where it has 46259971654).
+        number = re.compile(r"-?\d+\.\d+(?:e-?\d+)?")
+        ours, committed = module.urdf(), (DATA / "calliope.urdf").read_text(encoding="utf-8")
+        assert number.split(ours) == number.split(committed)
+        np.testing.assert_allclose([float(x) for x in number.findall(ours)],
+                                   [float(x) for x in number.findall(committed)], rtol=1e-12, atol=1e-15)
 
     def test_same_joints_limits_and_kinds(self):
         ours, theirs = read_urdf(DATA / "calliope.urdf"), calliope()
