@@ -508,7 +508,9 @@ def ur5(target, table=None, limits=None, tool=None):
        (:func:`kinelib.ik.planar.two_link_branches`); elbow up and down.
 
     Every length comes from ``table`` (d1 included: UR's published UR5 value
-    is 89.159 mm).
+    is 89.159 mm).  One target without a tool is solved in Python floats, the
+    same steps a branch at a time (numpy's overhead per call would be most of
+    the time); near a singular case the arrays answer, so both give one answer.
 
     Parameters
     ----------
@@ -568,8 +570,16 @@ def ur5(target, table=None, limits=None, tool=None):
     >>> ur5(far) == [], ur5(far).reason
     (True, 'the wrist (p4) is out of reach: farther than the arm stretches or nearer than it folds')
     """
-    geom = _ur_geometry(_key(_dh.UR5_STANDARD_DH if table is None else table))
+    table = _dh.UR5_STANDARD_DH if table is None else table
+    try:  # a tuple table is its own cache key (the default is); a list or an array is made one
+        geom = _ur_geometry(table)
+    except TypeError:
+        geom = _ur_geometry(_key(table))
     lim = check_limits(limits, 6)
+    if tool is None:
+        fast = _ur5_one(target, geom, lim)
+        if fast is not None:
+            return fast
     T, batch = _flange(target, tool)
     N = len(T)
     R, p = T[:, :3, :3], T[:, :3, 3]
@@ -630,3 +640,110 @@ def ur5(target, table=None, limits=None, tool=None):
                             "the wrist (p4) is out of reach: farther than the arm stretches or nearer than it folds",
                             "no branch reaches the target within the joint limits"))
     return _finish(geom, thetas, reach, dup, _UR_NAMES, _UR_PAIRS, lim, T, not batch, why.astype(object), notes, "UR")
+
+
+# ----------------------------------------------------------------------------- UR5, one target, in floats
+# One target is solved again in Python floats: numpy's overhead per call on (1,)-arrays is some forty
+# times the arithmetic, and the bench's anchor is compiled C++.  The steps are :func:`ur5`'s, one branch
+# at a time; a target near any singular or boundary case, or with no branch inside the limits, returns
+# None and is solved by the arrays above, so the notes, the duplicates and the FK residuals have one
+# implementation.  tests/kinelib/test_sixr.py checks the two agree.
+def _pose_one(target):
+    """A 4x4 rigid target as nested float lists, or None (anything else: the array path's checks say why)."""
+    try:
+        T = np.asarray(target, dtype=float)
+    except (TypeError, ValueError):
+        return None
+    if T.shape != (4, 4):
+        return None
+    T = T.tolist()
+    if not math.isfinite(sum(map(sum, T))) or T[3] != [0.0, 0.0, 0.0, 1.0]:
+        return None
+    r0, r1, r2 = (row[:3] for row in T[:3])
+    dot = (lambda a, b: a[0] * b[0] + a[1] * b[1] + a[2] * b[2])  # noqa: E731
+    if max(abs(dot(r0, r0) - 1), abs(dot(r1, r1) - 1), abs(dot(r2, r2) - 1),
+           abs(dot(r0, r1)), abs(dot(r0, r2)), abs(dot(r1, r2))) > 1e-6:
+        return None
+    det = (r0[0] * (r1[1] * r2[2] - r1[2] * r2[1]) - r0[1] * (r1[0] * r2[2] - r1[2] * r2[0])
+           + r0[2] * (r1[0] * r2[1] - r1[1] * r2[0]))
+    return T if det > 0 else None
+
+
+def _ur5_one(target, geom, lim):
+    """:func:`ur5` of one target without a tool, in floats; None where the array path must answer."""
+    if any(li is not None and not (math.isfinite(li[0]) and math.isfinite(li[1])) for li in lim):
+        return None
+    T = _pose_one(target)
+    if T is None:
+        return None
+    d1, D, a2, a3, d5, d6 = (float(geom[k]) for k in ("d1", "D", "a2", "a3", "d5", "d6"))  # floats, not numpy's
+    off = geom["offset"].tolist()
+    pi, atan2, cos, sin = math.pi, math.atan2, math.cos, math.sin
+
+    def joint(i, t):
+        """Joint i's value of the DH angle t: the offset off, wrapped to (−π, π], fitted into the limits.
+        None when outside them (the array path's _wrap, then _fit_joint)."""
+        t -= off[i]
+        t += TWO_PI * math.floor((pi - t) * (1 / TWO_PI))
+        if lim[i] is None:
+            return t
+        lo, hi = lim[i]
+        if not lo - TOL <= t <= hi + TOL:
+            t += TWO_PI * math.ceil((lo - TOL - t) / TWO_PI)
+            if not t <= hi + TOL:
+                return None
+        return min(max(t, lo), hi)
+
+    X, Y, Z, p = ([T[0][j], T[1][j], T[2][j]] for j in range(4))
+    # 1. θ1 (left: φ + π − asin(D/ρ), right: φ + asin(D/ρ)); the singular and unreachable cases go back
+    p5 = [p[k] - d6 * Z[k] for k in range(3)]
+    rho = math.hypot(p5[0], p5[1])
+    if rho <= ON_AXIS or not rho >= abs(D) * (1 - 1e-12) - ON_AXIS or abs(D / rho) >= 1 - 1e-12:
+        return None
+    phi, s = atan2(p5[1], p5[0]), math.asin(D / rho)
+    L1, L2 = abs(a2), abs(a3)
+    k2, k3 = (pi if a2 < 0 else 0.0), (pi if a3 < 0 else 0.0)
+    up_sign = 1.0 if a2 * a3 > 0 else -1.0
+    branches, names = [], []
+    for shoulder, theta1 in ((1.0, phi + pi - s), (-1.0, phi + s)):
+        c1, s1 = cos(theta1), sin(theta1)
+        # 2. θ5 and 3. θ6 (wrist up; down: −θ5, θ6 + π)
+        c5 = Z[0] * s1 - Z[1] * c1
+        s5 = math.hypot(Z[0] * c1 + Z[1] * s1, Z[2])
+        if s5 <= SINGULAR:
+            return None
+        theta5 = atan2(s5, c5)
+        theta6 = atan2(-(Y[0] * s1 - Y[1] * c1), X[0] * s1 - X[1] * c1)
+        c6, s6 = cos(theta6), sin(theta6)
+        x4 = [c5 * (c6 * X[k] - s6 * Y[k]) - s5 * Z[k] for k in range(3)]
+        w = [s6 * X[k] + c6 * Y[k] for k in range(3)]
+        q1 = joint(0, theta1)
+        for down in (0, 1):
+            sign = -1.0 if down else 1.0
+            # 4. θ2 + θ3 + θ4, and the 2-link arm (|a2|, |a3|) to p4
+            theta234 = atan2(x4[2], x4[0] * c1 + x4[1] * s1) + down * pi
+            u = p5[0] * c1 + p5[1] * s1 + (d5 * sign) * (w[0] * c1 + w[1] * s1)
+            v = (p5[2] - d1) + (d5 * sign) * w[2]
+            c2 = (u * u + v * v - L1 * L1 - L2 * L2) / (2 * L1 * L2)
+            if abs(c2) >= 1 - C2_TOL:
+                if abs(c2) <= 1 + C2_TOL:  # stretched or folded: up and down coincide
+                    return None
+                continue  # p4 out of the arm's reach: no branch of this wrist
+            q5, q6 = joint(4, -theta5 if down else theta5), joint(5, theta6 + down * pi)
+            if q1 is None or q5 is None or q6 is None:
+                continue
+            root = math.sqrt(1 - c2 * c2)
+            K1, base = L1 + c2 * L2, atan2(v, u)
+            for elbow in (0, 1):
+                s2 = root if shoulder * up_sign * (-1.0 if elbow else 1.0) > 0 else -root
+                theta2 = base - atan2(s2 * L2, K1)  # wrap_angle's (−π, π] before k2, as the array path
+                theta2 = (theta2 - TWO_PI if theta2 > pi else theta2 + TWO_PI if theta2 <= -pi else theta2) - k2
+                theta3 = atan2(s2, c2) + k2 - k3
+                q2, q3, q4 = joint(1, theta2), joint(2, theta3), joint(3, theta234 - theta2 - theta3)
+                if q2 is not None and q3 is not None and q4 is not None:
+                    branches.append((q1, q2, q3, q4, q5, q6))
+                    names.append(_UR_NAMES[4 * (shoulder < 0) + 2 * down + elbow])
+    if not branches:
+        return None
+    return IKResult(branches, q=dict(zip(JOINTS, branches[0])), success=True, residual=0.0,
+                    orientation_residual=0.0, reason=None, names=names, singular=None)

@@ -158,6 +158,59 @@ def test_batch_equals_one_target_at_a_time(arm):
         assert batch.residual[i] == pytest.approx(one.residual, abs=1e-9)
 
 
+def _as_one(batch, i):
+    """Target i of a batch result as one target's (branches, names, q)."""
+    keep = np.flatnonzero(batch.valid[:, i])
+    return ([tuple(float(batch[b][j][i]) for j in range(6)) for b in keep], [batch.names[b] for b in keep],
+            [float(batch.q[j][i]) for j in JOINTS])
+
+
+@pytest.mark.parametrize("arm", ["ur5", "ur10"])
+@pytest.mark.parametrize("limits", [None, UR5_LIMITS, [(-2.0, 2.5)] * 6])
+def test_ur_one_target_in_floats_equals_the_array_path(arm, limits):
+    # ur5 solves one target without a tool in Python floats (sixr._ur5_one, for speed) and hands the
+    # singular, boundary and no-branch cases to the array path: the two must give the same answer
+    from kinelib.ik import sixr
+    _, table = ARMS[arm]
+    rng = np.random.default_rng(193)
+    T = fk(table, random_q(rng, 400))
+    batch = ur5(T, table=table, limits=limits)
+    geom, lim = sixr._ur_geometry(sixr._key(table)), sixr.check_limits(limits, 6)
+    fast = 0
+    for i in range(len(T)):
+        fast += sixr._ur5_one(T[i], geom, lim) is not None
+        one = ur5(T[i], table=table, limits=limits)
+        branches, names, q = _as_one(batch, i)
+        np.testing.assert_allclose(np.array(list(one)).reshape(-1, 6), np.array(branches).reshape(-1, 6),
+                                   atol=1e-12, rtol=0)
+        assert one.names == names and one.success == bool(batch.success[i]) and one.singular is None
+        np.testing.assert_allclose([one.q[j] for j in JOINTS], q, atol=1e-12, rtol=0)
+    assert fast >= (300 if limits is None or limits == UR5_LIMITS else 100)  # the float path was exercised
+
+
+@pytest.mark.parametrize("case", ["wrist", "shoulder", "elbow", "unreachable", "tool", "nearly rigid"])
+def test_ur_one_target_hands_singular_cases_to_the_array_path(case):
+    from kinelib.ik import sixr
+    table = dh.UR5_STANDARD_DH
+    q = {"wrist": [0.6, -1.0, 1.2, -0.8, 0.0, 0.5], "elbow": [1.3, -0.8, 0.0, 0.9, -1.4, 0.2]}.get(
+        case, [0.4, -1.2, 1.5, -0.6, 1.1, 0.3])
+    if case == "shoulder":
+        q = _ur_shoulder_q(0.3, -math.pi / 2 + 0.3, -0.6, 0.9, -0.7, table)
+    T = fk(table, q)
+    if case == "unreachable":
+        T[:3, 3] += 5000.0
+    if case == "nearly rigid":
+        T[3, 0] = 1e-12  # inside the array path's tolerance, not the float path's exact check
+    geom, lim = sixr._ur_geometry(sixr._key(table)), sixr.check_limits(None, 6)
+    assert (sixr._ur5_one(T, geom, lim) is None) == (case != "tool")
+    tool = np.eye(4) if case == "tool" else None
+    one, batch = ur5(T, tool=tool), ur5(T[None], tool=tool)
+    branches, names, q_batch = _as_one(batch, 0)
+    assert one.names == names and (one.singular or "") == batch.singular[0]
+    np.testing.assert_allclose(np.array(list(one)).reshape(-1, 6), np.array(branches).reshape(-1, 6), atol=1e-12)
+    assert (case == "unreachable") == (not one.success)
+
+
 @pytest.mark.parametrize("solver", [puma560, ur5])
 def test_an_empty_batch_gives_an_empty_answer(solver):
     r = solver(np.zeros((0, 4, 4)))
