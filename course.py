@@ -80,13 +80,87 @@ def other_kernel_runs(environ) -> list:
     return OTHER_KERNEL_RUNS
 
 
-def say(msg):
-    print(f"[course] {msg}", flush=True)
+def cores() -> int:
+    """The CPUs this process may run on."""
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
 
 
-def run(cmd, cwd=ROOT, env=None, **kw):
-    """Run ``cmd`` with this checkout first on ``PYTHONPATH`` (in ``env``, default ``os.environ``)."""
-    say(" ".join(str(c) for c in cmd))
+def run_tests(extra) -> int:
+    """The README's test command: every run of :data:`TEST_RUNS`, then :func:`other_kernel_runs`.
+
+    With two CPUs or more, the notebook runs and the second kernel's go one after another beside the
+    first (pytest over ``tests/``, the longest), each into a log printed when it ends; the tests'
+    budgets are CPU time, so sharing the machine changes no result.
+    """
+    again = other_kernel_runs(os.environ)
+    if not again:
+        say(f"OPENBLAS_CORETYPE={os.environ['OPENBLAS_CORETYPE']} is set already: no second kernel to compare")
+    runs = [(a, {}) for a in TEST_RUNS] + [(a, OTHER_KERNEL) for a in again]
+
+    def one(args, kernel, out=None):
+        env = dict(os.environ, **kernel)
+        if kernel:
+            say(f"again with OPENBLAS_CORETYPE={kernel['OPENBLAS_CORETYPE']} (another BLAS kernel, "
+                f"other last bits)", file=out)
+        unprivileged = unprivileged_python(env)
+        if unprivileged is not None:
+            env[UNPRIVILEGED_ENV] = str(unprivileged)
+        if "--nbval" in args or "--nbval-lax" in args:
+            env.pop("MPLBACKEND", None)  # the kernel's inline backend draws the committed figures
+        else:
+            env["MPLBACKEND"] = "Agg"  # no windows from the library tests
+        code = run([PY, *args, *extra], env=env, out=out)
+        return 0 if code == 5 else code  # 5 = nothing collected (a folder still without notebooks)
+
+    if cores() >= 2 and len(runs) > 1:
+        import tempfile
+        import threading
+        logs = [tempfile.TemporaryFile("w+", encoding="utf-8") for _ in runs[1:]]
+        later = []
+
+        def the_others():
+            for (a, k), log in zip(runs[1:], logs):
+                try:
+                    later.append(one(a, k, log))
+                except Exception as e:  # (a run that could not start) is a failed run, said in its log
+                    say(f"could not run {' '.join(a)}: {e}", file=log)
+                    later.append(1)
+
+        beside = threading.Thread(target=the_others, daemon=True)
+        say(f"the other {len(runs) - 1} runs (notebooks, another BLAS kernel) go beside the first, on a second "
+            f"core; their output follows it")
+        beside.start()
+        codes = [one(*runs[0])]
+        beside.join()
+        codes += later
+        for log in logs:
+            log.seek(0)
+            sys.stdout.write(log.read())
+            log.close()
+        sys.stdout.flush()
+    else:
+        codes = [one(a, k) for a, k in runs]
+    for (args, kernel), code in zip(runs, codes):
+        if code:
+            say(f"FAILED (exit {code}): {' '.join(args)}" + (f" with OPENBLAS_CORETYPE={kernel['OPENBLAS_CORETYPE']}"
+                                                            if kernel else ""))
+    status = next((c for c in codes if c), 0)
+    say("all tests passed" if status == 0 else f"tests FAILED (exit {status})")
+    return status
+
+
+def say(msg, file=None):
+    print(f"[course] {msg}", flush=True, file=file)
+
+
+def run(cmd, cwd=ROOT, env=None, out=None, **kw):
+    """Run ``cmd`` with this checkout first on ``PYTHONPATH`` (in ``env``, default ``os.environ``).
+
+    ``out``: a file for the command line and the output (default: this terminal).
+    """
+    say(" ".join(str(c) for c in cmd), file=out)
+    if out is not None:
+        kw.update(stdout=out, stderr=subprocess.STDOUT)
     return subprocess.call([str(c) for c in cmd], cwd=cwd, env=courselab.course_environment(ROOT, env), **kw)
 
 
@@ -297,27 +371,7 @@ def main(argv):
     if command == "release":  # DIR is the caller's path
         return run([PY, ROOT / "tools" / "release.py", *argv[1:]], cwd=os.getcwd())
     if command == "test":
-        status = 0
-        again = other_kernel_runs(os.environ)
-        if not again:
-            say(f"OPENBLAS_CORETYPE={os.environ['OPENBLAS_CORETYPE']} is set already: no second kernel to compare")
-        for args, kernel in [(a, {}) for a in TEST_RUNS] + [(a, OTHER_KERNEL) for a in again]:
-            env = dict(os.environ, **kernel)
-            if kernel:
-                say(f"again with OPENBLAS_CORETYPE={kernel['OPENBLAS_CORETYPE']} (another BLAS kernel, "
-                    f"other last bits)")
-            unprivileged = unprivileged_python(env)
-            if unprivileged is not None:
-                env[UNPRIVILEGED_ENV] = str(unprivileged)
-            if "--nbval" in args or "--nbval-lax" in args:
-                env.pop("MPLBACKEND", None)  # the kernel's inline backend draws the committed figures
-            else:
-                env["MPLBACKEND"] = "Agg"  # no windows from the library tests
-            code = run([PY, *args, *argv[1:]], env=env)
-            # 5 = nothing collected (a folder still without notebooks): not a failure of what exists
-            status = status or (0 if code == 5 else code)
-        say("all tests passed" if status == 0 else f"tests FAILED (exit {status})")
-        return status
+        return run_tests(argv[1:])
     return 0
 
 

@@ -155,6 +155,57 @@ def test_a_machine_that_pins_the_plain_kernel_gets_no_second_pass(monkeypatch, c
     assert "no second kernel" in capsys.readouterr().out
 
 
+def _patched_test_command(monkeypatch, cpus, run):
+    course = load_course()
+    for name in ("setup", "ensure_chromium", "ensure_browser_driver"):
+        monkeypatch.setattr(course, name, lambda: None)
+    monkeypatch.setattr(course, "cores", lambda: cpus)
+    monkeypatch.setattr(course, "run", run)
+    return course
+
+
+def test_with_two_cores_the_other_runs_go_beside_pytest_and_their_output_follows_it(monkeypatch, capsys):
+    order = []
+
+    def run(cmd, env, out=None, **kw):
+        args = " ".join(str(c) for c in cmd[1:])
+        if out is None:
+            order.append("first")
+            print("pytest output")
+        else:
+            print(f"[log of {args}]", file=out, flush=True)
+        return 1 if "exercises" in args else 0  # the blank exercises' lax run fails
+
+    course = _patched_test_command(monkeypatch, 2, run)
+    assert course.main(["test"]) == 1
+    out = capsys.readouterr().out
+    assert order == ["first"]  # only pytest over tests/ writes to the terminal directly
+    logs = [line for line in out.splitlines() if line.startswith("[log of")]
+    assert len(logs) == len(course.TEST_RUNS) - 1 + len(course.other_kernel_runs(os.environ))
+    assert out.index("pytest output") < out.index("[log of")  # each log printed after pytest ends
+    failed = [line for line in out.splitlines() if "FAILED (exit 1):" in line]
+    assert len(failed) == 1 and "exercises" in failed[0] and "tests FAILED (exit 1)" in out
+
+
+def test_with_one_core_the_runs_go_one_after_another_on_the_terminal(monkeypatch):
+    outs = []
+    course = _patched_test_command(monkeypatch, 1, lambda cmd, env, out=None, **kw: outs.append(out) or 0)
+    assert course.main(["test"]) == 0
+    assert len(outs) >= len(course.TEST_RUNS) and outs == [None] * len(outs)
+
+
+def test_a_run_that_cannot_start_beside_pytest_is_a_failure(monkeypatch, capsys):
+    def run(cmd, env, out=None, **kw):
+        if out is not None and "--nbval-lax" in cmd:
+            raise OSError("no such interpreter")
+        return 0
+
+    course = _patched_test_command(monkeypatch, 2, run)
+    assert course.main(["test"]) == 1
+    out = capsys.readouterr().out
+    assert "could not run" in out and "no such interpreter" in out and "tests FAILED" in out
+
+
 def test_lab_command_and_environment():
     cmd = courselab.lab_command("/py", ROOT, "lectures/01_x.ipynb", ["--no-browser"])
     assert cmd[:4] == ["/py", "-m", "jupyter", "lab"] and cmd[-1] == "--no-browser"
