@@ -37,6 +37,7 @@ import os
 import shutil
 import subprocess
 import sys
+import time
 import venv
 from pathlib import Path
 
@@ -109,7 +110,9 @@ def run_tests(extra) -> int:
             env.pop("MPLBACKEND", None)  # the kernel's inline backend draws the committed figures
         else:
             env["MPLBACKEND"] = "Agg"  # no windows from the library tests
+        start = time.monotonic()
         code = run([PY, *args, *extra], env=env, out=out)
+        say(f"({time.monotonic() - start:.0f} s, exit {code})", file=out)
         return 0 if code == 5 else code  # 5 = nothing collected (a folder still without notebooks)
 
     if cores() >= 2 and len(runs) > 1:
