@@ -647,7 +647,7 @@ def ur5(target, table=None, limits=None, tool=None):
 # times the arithmetic, and the bench's anchor is compiled C++.  The steps are :func:`ur5`'s, one branch
 # at a time; a target near any singular or boundary case, or with no branch inside the limits, returns
 # None and is solved by the arrays above, so the notes, the duplicates and the FK residuals have one
-# implementation.  tests/kinelib/test_sixr.py checks the two agree.
+# implementation.  tests/kinelib/ik/test_sixr.py checks the two agree.
 def _pose_one(target):
     """A 4x4 rigid target as nested float lists, or None (anything else: the array path's checks say why)."""
     try:
