@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import _solution
 import nbformat
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -64,18 +65,9 @@ def _float32(fn, inputs):
 
 def source(exercise: str) -> str:
     """The float32 submission of ``exercise``: solution cells (no pictures, no checks), then the wrappers."""
-    nb = nbformat.read(NOTEBOOKS[exercise], 4)
-    cells = []
-    for cell in nb.cells:
-        if cell.cell_type != "code" or "solution" in cell.metadata.get("tags", []):
-            continue
-        text = "\n".join(line for line in cell.source.splitlines()
-                         if not line.startswith(("check(", "from autograder")))
-        if "matplotlib" not in text:
-            cells.append(text)
     inputs = exercise != "ex08"
     wraps = "\n".join(f"{name} = _float32({name}, {inputs})" for name in GRADED[exercise])
-    return "\n\n\n".join(cells) + _WRAPPERS + wraps + "\n"
+    return _solution.code(NOTEBOOKS[exercise], drop=("from autograder",)) + _WRAPPERS + wraps + "\n"
 
 
 def functions(exercise: str) -> dict:

@@ -22,6 +22,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
+import _solution  # noqa: E402
 from autograder import specs  # noqa: E402
 from autograder.selfcheck import grade_in_process  # noqa: E402
 from autograder.launcher import Limits  # noqa: E402
@@ -35,14 +36,7 @@ SEEDS = range(5)
 
 def solution_namespace():
     """The solution notebook's definitions (pictures and self-checks left out)."""
-    ns: dict = {}
-    for cell in nbformat.read(NOTEBOOK, 4).cells:
-        if cell.cell_type != "code" or "solution" in cell.metadata.get("tags", []):
-            continue
-        source = "\n".join(line for line in cell.source.splitlines() if not line.startswith("check("))
-        if "matplotlib" not in source:
-            exec(compile(source, NOTEBOOK.name, "exec"), ns)
-    return ns
+    return _solution.namespace(NOTEBOOK)
 
 
 @pytest.fixture(scope="module")

@@ -25,6 +25,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
+import _solution  # noqa: E402
 import kinelib  # noqa: E402
 import kinelib.ik as ik  # noqa: E402
 from autograder import results, scoring, specs  # noqa: E402
@@ -38,20 +39,7 @@ COZMO = kinelib.robots.cozmo()
 CALLIOPE = kinelib.robots.calliope()
 
 
-def solution_namespace():
-    nb = nbformat.read(ROOT / "solutions" / "08_cozmo_calliope_ik.ipynb", 4)
-    ns: dict = {}
-    for cell in nb.cells:
-        if cell.cell_type != "code" or "solution" in cell.metadata.get("tags", []):
-            continue
-        source = "\n".join(line for line in cell.source.splitlines()
-                           if not line.startswith(("check(", "from autograder")))
-        if "matplotlib" not in source:
-            exec(compile(source, "ex08", "exec"), ns)
-    return ns
-
-
-SOLUTION = solution_namespace()
+SOLUTION = _solution.namespace("08_cozmo_calliope_ik.ipynb", drop=("from autograder",))
 
 
 def grade(name, fn, seed=0):

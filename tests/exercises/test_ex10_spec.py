@@ -20,6 +20,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
+import _solution  # noqa: E402
 from autograder import specs  # noqa: E402
 from autograder.child.wire import Value  # noqa: E402
 from autograder.selfcheck import grade_in_process  # noqa: E402
@@ -32,15 +33,7 @@ SOLUTION = ROOT / "solutions" / "10_six_joint_arms.ipynb"
 @pytest.fixture(scope="module")
 def ns():
     """The solution notebook's definitions (pictures and not-graded checks left out)."""
-    import nbformat
-    out: dict = {}
-    for cell in nbformat.read(SOLUTION, 4).cells:
-        if cell.cell_type != "code" or "solution" in cell.metadata.get("tags", []):
-            continue
-        source = "\n".join(line for line in cell.source.splitlines() if not line.startswith("check("))
-        if "matplotlib" not in source:
-            exec(compile(source, SOLUTION.name, "exec"), out)
-    return out
+    return _solution.namespace(SOLUTION)
 
 
 def expected(name, *args):

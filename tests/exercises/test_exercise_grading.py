@@ -26,6 +26,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
+import _solution  # noqa: E402
 from autograder import specs  # noqa: E402
 from autograder.specs.base import wrong_source  # noqa: E402
 
@@ -95,16 +96,7 @@ def test_blank_exercise_scores_zero(blank_reports, name):
 
 def _solution_code(path: Path) -> str:
     """The solution's code cells as a .py file: no pictures (cells tagged solution), no self-checks."""
-    nb = nbformat.read(path, 4)
-    cells = []
-    for cell in nb.cells:
-        if cell.cell_type != "code" or "solution" in cell.metadata.get("tags", []):
-            continue
-        source = "\n".join(line for line in cell.source.splitlines() if not line.startswith("check("))
-        if "matplotlib" in source:
-            continue
-        cells.append(source)
-    return "\n\n\n".join(cells)
+    return _solution.code(path)
 
 
 def _mistake_cases():

@@ -18,13 +18,13 @@ import math
 import sys
 from pathlib import Path
 
-import nbformat
 import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
+import _solution  # noqa: E402
 from autograder import results, scoring, specs  # noqa: E402
 from autograder.child import wire  # noqa: E402
 from autograder.specs.base import wrap_angle  # noqa: E402
@@ -34,15 +34,7 @@ from autograder.specs.ex04 import answers as ex04_answers  # noqa: E402
 
 def solution_namespace(name):
     """The solution notebook's definitions (pictures and self-checks left out)."""
-    nb = nbformat.read(ROOT / "solutions" / name, 4)
-    ns: dict = {}
-    for cell in nb.cells:
-        if cell.cell_type != "code" or "solution" in cell.metadata.get("tags", []):
-            continue
-        source = "\n".join(line for line in cell.source.splitlines() if not line.startswith("check("))
-        if "matplotlib" not in source:
-            exec(compile(source, name, "exec"), ns)
-    return ns
+    return _solution.namespace(name)
 
 
 def grade_symbolic(g, fn, seed=0):
