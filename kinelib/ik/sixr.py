@@ -142,6 +142,14 @@ def _key(table):
         raise ValueError(f"table must be 6 standard DH rows (d, θ, a, α), got {table!r:.80}") from None
 
 
+def _geometry(build, table):
+    """``build(table)`` (a cached geometry): a tuple table is its own cache key, a list or an array is made one."""
+    try:
+        return build(table)
+    except TypeError:  # unhashable
+        return build(_key(table))
+
+
 @functools.lru_cache(maxsize=16)
 def _tree(table, name):
     return sixr_tree(table, name)
@@ -426,7 +434,7 @@ def puma560(target, table=None, limits=None, tool=None):
     >>> puma560(np.eye(4)).reason
     'the wrist centre is nearer to joint 1 than the shoulder offset allows (d2 + d3 = 150.05 mm)'
     """
-    geom = _puma_geometry(_key(_dh.PUMA560_STANDARD_DH if table is None else table))
+    geom = _geometry(_puma_geometry, _dh.PUMA560_STANDARD_DH if table is None else table)
     lim = check_limits(limits, 6)
     T, batch = _flange(target, tool)
     N = len(T)
@@ -570,11 +578,7 @@ def ur5(target, table=None, limits=None, tool=None):
     >>> ur5(far) == [], ur5(far).reason
     (True, 'the wrist (p4) is out of reach: farther than the arm stretches or nearer than it folds')
     """
-    table = _dh.UR5_STANDARD_DH if table is None else table
-    try:  # a tuple table is its own cache key (the default is); a list or an array is made one
-        geom = _ur_geometry(table)
-    except TypeError:
-        geom = _ur_geometry(_key(table))
+    geom = _geometry(_ur_geometry, _dh.UR5_STANDARD_DH if table is None else table)
     lim = check_limits(limits, 6)
     if tool is None:
         fast = _ur5_one(target, geom, lim)
