@@ -108,6 +108,23 @@ def report(title, rows, base):
         print(f"{name:66s} {found:10d} {100 * good / max(found, 1):6.2f}% {1e6 * sec:10.2f} {sec / t0:7.2f}")
 
 
+def one_call_each(title, anchor_label, table, targets, runs, items, ours, anchor, repeat):
+    """Time each contender on one target per call (interleaved), report the rows and the 2x goal.
+
+    ``runs`` maps a name to a function of a chunk of ``items`` (the targets, or their indices)
+    returning each target's branches; ``anchor`` is None when its package is not installed.
+    """
+    rows = {}
+    for name, (sec, parts) in interleaved(repeat, runs, items).items():
+        answers = [a for part in parts for a in part]
+        rows[name] = (sec / len(targets), *reached(table, targets, answers))
+    report(f"{title}, one target per call ({len(targets)} targets; ratio: time / "
+           f"{anchor_label if anchor is not None else 'kinelib'})", rows, anchor if anchor is not None else ours)
+    if anchor is not None:
+        r = rows[ours][0] / rows[anchor][0]
+        print(f"  kinelib / fastest anchor: {r:.2f}x the time (goal <= 2x: {'met' if r <= 2 else 'NOT met'})")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--single", type=int, default=200, help="targets solved one call each")
@@ -125,6 +142,7 @@ def main(argv=None):
     robot = rtb_puma()
     ours = "kinelib ik.puma560(T): all eight, one call"
     runs = {ours: lambda part: [list(ik.puma560(T)) for T in part]}
+    anchor = None
     if robot is not None:
         anchor = "RTB Puma560().ikine_a(T, config) x 8 configurations"
 
@@ -137,16 +155,7 @@ def main(argv=None):
                 out.append([tuple(s.q) for s in sols if s.success])
             return out
         runs[anchor] = rtb_all
-    rows = {}
-    for name, (sec, parts) in interleaved(args.repeat, runs, targets).items():
-        answers = [a for part in parts for a in part]
-        rows[name] = (sec / len(targets), *reached(table, targets, answers))
-    base = anchor if robot is not None else ours
-    report(f"Puma 560, one target per call ({len(targets)} targets; ratio: time / "
-           f"{'RTB ikine_a x 8' if robot is not None else 'kinelib'})", rows, base)
-    if robot is not None:
-        r = rows[ours][0] / rows[anchor][0]
-        print(f"  kinelib / fastest anchor: {r:.2f}x the time (goal <= 2x: {'met' if r <= 2 else 'NOT met'})")
+    one_call_each("Puma 560", "RTB ikine_a x 8", table, targets, runs, targets, ours, anchor, args.repeat)
 
     # ------------------------------------------------------------------ one target per call: UR5
     ur, ur_table = ur_package()
@@ -154,22 +163,14 @@ def main(argv=None):
     targets = fk(table, rng.uniform(-math.pi, math.pi, (args.single, 6)))
     ours = "kinelib ik.ur5(T, table): all solutions, one call"
     runs = {ours: lambda part: [list(ik.ur5(targets[k], table=table)) for k in part]}
+    anchor = None
     if ur is not None:
         anchor = "ur-analytic-ik ur5.inverse_kinematics(T) (C++)"
         metres = targets.copy()
         metres[:, :3, 3] /= 1000.0  # the package works in metres
         metres = [np.ascontiguousarray(T) for T in metres]
         runs[anchor] = lambda part: [[tuple(s) for s in ur.ur5.inverse_kinematics(metres[k])] for k in part]
-    rows = {}
-    for name, (sec, parts) in interleaved(args.repeat, runs, list(range(len(targets)))).items():
-        answers = [a for part in parts for a in part]
-        rows[name] = (sec / len(targets), *reached(table, targets, answers))
-    base = anchor if ur is not None else ours
-    report(f"UR5, one target per call ({len(targets)} targets; ratio: time / "
-           f"{'ur-analytic-ik' if ur is not None else 'kinelib'})", rows, base)
-    if ur is not None:
-        r = rows[ours][0] / rows[anchor][0]
-        print(f"  kinelib / fastest anchor: {r:.2f}x the time (goal <= 2x: {'met' if r <= 2 else 'NOT met'})")
+    one_call_each("UR5", "ur-analytic-ik", table, targets, runs, list(range(len(targets))), ours, anchor, args.repeat)
 
     # ------------------------------------------------------------------ batches, per target
     N = args.n
