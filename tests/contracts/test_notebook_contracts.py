@@ -66,3 +66,21 @@ def test_no_volatile_execution_metadata_is_committed(path):
     stamped = [k for k, c in enumerate(_nb(path)["cells"]) if "execution" in c.get("metadata", {})]
     assert not stamped, f"{path.name}: cells {stamped} carry execution timestamps (python3 course.py exercises " \
                         f"and tools/execute_notebooks.py leave none)"
+
+
+_CLOCKS = ("perf_counter", "time.time(", "process_time", "timeit", "datetime.now")
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: f"{p.parent.name}/{p.name}")
+def test_no_checked_output_depends_on_a_clock(path):
+    """A cell that reads a clock prints what the machine's load decides; nbval must not compare it.
+
+    Lecture 10 once printed whether the closed form took under a tenth of the numerical solver's
+    time: true on an idle machine, false in CI with pytest busy on the other core.  Work that does
+    not depend on the machine (iterations, counts) can be checked; timings belong in ``bench/``.
+    """
+    timed = [k for k, c in enumerate(_nb(path)["cells"]) if c["cell_type"] == "code"
+             and any(clock in "".join(c["source"]) for clock in _CLOCKS)
+             and not {"nbval-ignore-output", "nbval-skip"} & set(c.get("metadata", {}).get("tags", []))]
+    assert not timed, f"{path.name}: cells {timed} read a clock and nbval compares their output; " \
+                      f"print counts instead, or tag the cell nbval-ignore-output"
