@@ -132,15 +132,14 @@ def two_link_branches(x, y, L1, L2):
     reachable = np.abs(c2) <= 1 + C2_TOL
     # on the boundary up to round-off: snap to ±1 so the two branches coincide exactly
     c2 = np.where(np.abs(c2) >= 1 - C2_TOL, np.sign(c2), c2)
-    branches = []
-    root = np.sqrt(1 - c2 * c2)
-    # 0.0 - root (not -root) keeps s2 = +0.0 on the boundary, so both entries are equal there
-    for s2 in (root, 0.0 - root):
-        theta1 = np.arctan2(s2, c2)
-        K1 = L1 + c2 * L2
-        K2 = s2 * L2
-        theta0 = np.arctan2(y, x) - np.arctan2(K2, K1)
-        branches.append((wrap(theta0), theta1))
+    s2 = np.sqrt(1 - c2 * c2)  # s2+ (elbow down)
+    theta1 = np.arctan2(s2, c2)
+    K1, K2 = L1 + c2 * L2, s2 * L2
+    bearing, gamma = np.arctan2(y, x), np.arctan2(K2, K1)
+    # s2− = −s2+: atan2 is odd in its first argument, so elbow up negates θ1 and atan2(K2, K1); on the
+    # boundary (s2 = 0) the two branches are one and both keep atan2(+0, c2) (π, not −π, when folded)
+    other = np.where(s2 > 0, -1.0, 1.0)
+    branches = [(wrap(bearing - gamma), theta1), (wrap(bearing - other * gamma), other * theta1)]
     return branches, reachable
 
 

@@ -56,6 +56,17 @@ def test_two_link_boundary_gives_two_equal_entries(rng):
             assert math.hypot(px - x, py - y) < 1e-9
 
 
+def test_two_link_boundary_branches_are_the_same_numbers(rng):
+    """On the boundary s2 = +0 for both branches: the same floats, θ1 = π folded (never −π), in a batch too."""
+    t0 = rng.uniform(-math.pi, math.pi, 50)
+    for fold in (0.0, math.pi):
+        x, y = planar_fk([t0, np.full(50, fold)], [1.0, 0.6])
+        r = ik.two_link(x, y, 1.0, 0.6)
+        assert r.valid.all()
+        assert np.array_equal(r[0][0], r[1][0]) and np.array_equal(r[0][1], r[1][1])
+        assert np.all(r[0][1] == fold)
+
+
 def test_two_link_vectorised_matches_scalar_and_never_nan(rng):
     x, y = rng.uniform(-2.5, 2.5, (2, 2000))
     r = ik.two_link(x, y, 1.2, 0.8)
