@@ -68,7 +68,7 @@ class IKResult(list):
         self.names, self.singular = names, singular  # six-joint arms: branch names, the singular case
 
     @classmethod
-    def from_branches(cls, branches, valid, q, residual, why, *, single=None, joints=None, **fields):
+    def from_branches(cls, branches, valid, q, residual, why, *, single=None, joints=None, copy=True, **fields):
         """The way every solver makes its result: from all its branches and where each is exact.
 
         Parameters
@@ -84,6 +84,10 @@ class IKResult(list):
             Default: one target when ``valid`` has no target axis.
         joints : list of str, optional
             The joints' order in a branch (numerical solves), the same for every target.
+        copy : bool, optional
+            Default True: each branch's values are copied at the targets' shape.  False when they are
+            already full-shaped arrays of the solver's own, none shared with another branch or with
+            the input (the six-joint solvers' rows of one fresh array): kept as they are.
         fields : the other declared fields (``orientation_residual``, ``iterations``, ``phi``, ...),
             numbers or arrays shaped like the targets.
 
@@ -112,7 +116,9 @@ class IKResult(list):
                        residual=float(pick(residual)), reason=reason, joints=joints, **out)
         reason = np.full(success.shape, "", dtype=object)
         reason[~success] = np.broadcast_to(np.asarray(why, dtype=object), success.shape)[~success]
-        return cls([tuple(np.broadcast_to(v, success.shape).copy() for v in b) for b in branches],
+        if copy:
+            branches = [tuple(np.broadcast_to(v, success.shape).copy() for v in b) for b in branches]
+        return cls([tuple(b) for b in branches],
                    q=q, success=success, residual=np.asarray(residual, dtype=float), reason=reason,
                    valid=valid, joints=joints, **fields)
 

@@ -209,11 +209,14 @@ def _poses(target, name):
         raise ValueError(f"{name} must be finite (it holds NaN or inf)")
     batch = T.ndim == 3
     T = T if batch else T[None]
-    R = T[:, :3, :3]
-    # R·Rᵀ = I and det R = +1 (the third row is the cross product of the first two), in three reductions
-    off = np.abs(R @ np.swapaxes(R, 1, 2) - np.eye(3)).max(initial=0.0)
-    det_ok = np.linalg.det(R) > 0
-    if not (off <= 1e-6 and det_ok.all()):
+    # R·Rᵀ = I and det R = +1 for R = [[a, b, c], [d, e, f], [g, h, k]], entry by entry on (N,) arrays:
+    # numpy's batched 3×3 matmul and det take several times as long on a batch
+    (a, b, c), (d, e, f), (g, h, k) = ([T[:, i, j] for j in range(3)] for i in range(3))
+    gram = (a * a + b * b + c * c - 1, d * d + e * e + f * f - 1, g * g + h * h + k * k - 1,
+            a * d + b * e + c * f, a * g + b * h + c * k, d * g + e * h + f * k)
+    off = max(np.abs(x).max(initial=0.0) for x in gram)
+    det = a * (e * k - f * h) - b * (d * k - f * g) + c * (d * h - e * g)
+    if not (off <= 1e-6 and np.all(det > 0)):
         raise ValueError(f"{name} is not a rigid transform: its 3x3 part is not a rotation (R·Rᵀ ≠ I or det R < 0); "
                          f"build it from kinelib's rot_x/rot_y/rot_z and translate, or re-orthonormalise it")
     if np.abs(T[:, 3] - (0.0, 0.0, 0.0, 1.0)).max(initial=0.0) > 1e-9:
@@ -278,8 +281,10 @@ def _fit_joint(t, lim):
 def _finish(geom, thetas, reach, dup, names, pairs, lim, T, single, why, notes, tree_name):
     """IKResult from the DH angles (B, N) of each joint: offsets off, limits, duplicates, q, residuals."""
     N = len(T)
-    C = _wrap(np.stack(np.broadcast_arrays(*thetas, np.empty((2, 2, 2, N)))[:6]).reshape(6, 8, N)
-              - geom["offset"][:, None, None])  # (6, 8, N)
+    C = np.empty((6, 2, 2, 2, N))
+    for i, theta in enumerate(thetas):  # wrapped on its own (smaller) branch axes, then broadcast
+        C[i] = _wrap(theta - geom["offset"][i])
+    C = C.reshape(6, 8, N)
     B = 8
     valid = _flat(reach & ~dup, N).copy()
     for i, li in enumerate(lim):
@@ -324,15 +329,26 @@ def _finish(geom, thetas, reach, dup, names, pairs, lim, T, single, why, notes, 
                         success=ok, residual=float(residual[0]), orientation_residual=float(rot[0]),
                         reason=None if ok else str(why[0]), names=[names[k] for k in keep],
                         singular=singular[0] or None)
-    return IKResult.from_branches([tuple(C[i, b] for i in range(6)) for b in range(B)], valid,
-                                  dict(zip(JOINTS, Q)), residual, why, orientation_residual=rot,
-                                  singular=singular, names=list(names))
+    return IKResult.from_branches([tuple(C[:, b]) for b in range(B)], valid, dict(zip(JOINTS, Q)), residual, why,
+                                  copy=False, orientation_residual=rot, singular=singular, names=list(names))
 
 
 def _angle_between(Ra, Rb):
     """The angle (rad) of ``Raᵀ Rb``: ``‖Ra − Rb‖_F = 2√2 sin(θ/2)``, exact for small angles too (unlike acos)."""
     diff = np.linalg.norm((Ra - Rb).reshape(len(Ra), -1), axis=1)
     return 2 * np.arcsin(np.clip(diff / (2 * math.sqrt(2)), 0, 1))
+
+
+def _reasons(N, *cases):
+    """(N,) texts: each target's first case ``(mask, text)`` that holds, else "no branch ... within the limits".
+
+    Only the targets no branch solves read theirs (``IKResult.reason``); filling an object array
+    by masks keeps a batch from building N strings.
+    """
+    why = np.full(N, "no branch reaches the target within the joint limits", dtype=object)
+    for mask, text in reversed(cases):
+        why[np.broadcast_to(mask, (N,))] = text
+    return why
 
 
 def _note(mask, text):
@@ -486,13 +502,11 @@ def puma560(target, table=None, limits=None, tool=None):
                                                     "determined: q4 fixed at 0, the flipped wrist (the same "
                                                     "family) dropped"),
     ]
-    why = np.where(~reach_s, f"the wrist centre is nearer to joint 1 than the shoulder offset allows "
-                                f"(d2 + d3 = {abs(D):.6g} mm)",
-                   np.where(~_any_branch(reach_e, N), "the wrist centre is out of reach (farther than the arm "
-                                                  "stretches or nearer than it folds)",
-                            "no branch reaches the target within the joint limits"))
-    return _finish(geom, thetas, reach, dup, _PUMA_NAMES, _PUMA_PAIRS, lim, T, not batch, why.astype(object), notes,
-                   "Puma 560")
+    why = _reasons(N, (~reach_s, f"the wrist centre is nearer to joint 1 than the shoulder offset allows "
+                                 f"(d2 + d3 = {abs(D):.6g} mm)"),
+                   (~_any_branch(reach_e, N), "the wrist centre is out of reach (farther than the arm stretches "
+                                              "or nearer than it folds)"))
+    return _finish(geom, thetas, reach, dup, _PUMA_NAMES, _PUMA_PAIRS, lim, T, not batch, why, notes, "Puma 560")
 
 
 # ----------------------------------------------------------------------------- UR5
@@ -639,11 +653,10 @@ def ur5(target, table=None, limits=None, tool=None):
                                                     "(a continuum): q6 fixed at 0, the two wrist branches "
                                                     "coincide (listed once)"),
     ]
-    why = np.where(~reach_s, f"p5 is nearer to joint 1's axis than d4 allows ({abs(D):.6g} mm)",
-                   np.where(~_any_branch(reach_e & reach_s, N),
-                            "the wrist (p4) is out of reach: farther than the arm stretches or nearer than it folds",
-                            "no branch reaches the target within the joint limits"))
-    return _finish(geom, thetas, reach, dup, _UR_NAMES, _UR_PAIRS, lim, T, not batch, why.astype(object), notes, "UR")
+    why = _reasons(N, (~reach_s, f"p5 is nearer to joint 1's axis than d4 allows ({abs(D):.6g} mm)"),
+                   (~_any_branch(reach_e & reach_s, N),
+                    "the wrist (p4) is out of reach: farther than the arm stretches or nearer than it folds"))
+    return _finish(geom, thetas, reach, dup, _UR_NAMES, _UR_PAIRS, lim, T, not batch, why, notes, "UR")
 
 
 # ----------------------------------------------------------------------------- UR5, one target, in floats

@@ -156,6 +156,23 @@ def test_batch_equals_one_target_at_a_time(arm):
         for j in JOINTS:
             assert batch.q[j][i] == pytest.approx(one.q[j], abs=1e-12)
         assert batch.residual[i] == pytest.approx(one.residual, abs=1e-9)
+        assert batch.reason[i] == (one.reason or "")
+
+
+@pytest.mark.parametrize("arm", list(ARMS))
+def test_batch_branches_are_arrays_of_their_own(arm):
+    """A batch's branches are kept uncopied (rows of the solver's one array): writing into one changes no
+    other branch, no q and no target."""
+    solver, table = ARMS[arm]
+    T = fk(table, random_q(np.random.default_rng(193), 40))
+    before = T.copy()
+    r = solver(T, table=table)
+    values = [v for b in r for v in b] + list(r.q.values())
+    assert all(v.shape == (40,) for v in values)
+    assert not any(np.shares_memory(a, b) for k, a in enumerate(values) for b in values[k + 1:])
+    assert not any(np.shares_memory(v, T) for v in values)
+    r[0][0][:] = 99.0
+    assert all(not np.any(v == 99.0) for v in values[1:]) and np.array_equal(T, before)
 
 
 def _as_one(batch, i):
