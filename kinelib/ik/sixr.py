@@ -197,6 +197,15 @@ def sixr_tree(table, name="6R arm", limits=None):
 
 
 # ----------------------------------------------------------------------------- checking input
+def _gram_det(R):
+    """R·Rᵀ − I's six distinct entries and det R (rigid: all zero, and +1), for R's rows as 3 lists of 3
+    entries: numbers, or (N,) arrays for a batch (the same arithmetic)."""
+    (a, b, c), (d, e, f), (g, h, k) = R
+    return ((a * a + b * b + c * c - 1, d * d + e * e + f * f - 1, g * g + h * h + k * k - 1,
+             a * d + b * e + c * f, a * g + b * h + c * k, d * g + e * h + f * k),
+            a * (e * k - f * h) - b * (d * k - f * g) + c * (d * h - e * g))
+
+
 def _poses(target, name):
     """``target`` as an (N, 4, 4) stack of rigid transforms and whether it was a batch."""
     try:
@@ -209,13 +218,9 @@ def _poses(target, name):
         raise ValueError(f"{name} must be finite (it holds NaN or inf)")
     batch = T.ndim == 3
     T = T if batch else T[None]
-    # R·Rᵀ = I and det R = +1 for R = [[a, b, c], [d, e, f], [g, h, k]], entry by entry on (N,) arrays:
-    # numpy's batched 3×3 matmul and det take several times as long on a batch
-    (a, b, c), (d, e, f), (g, h, k) = ([T[:, i, j] for j in range(3)] for i in range(3))
-    gram = (a * a + b * b + c * c - 1, d * d + e * e + f * f - 1, g * g + h * h + k * k - 1,
-            a * d + b * e + c * f, a * g + b * h + c * k, d * g + e * h + f * k)
+    # entry by entry on (N,) arrays: numpy's batched 3×3 matmul and det take several times as long
+    gram, det = _gram_det([[T[:, i, j] for j in range(3)] for i in range(3)])
     off = max(np.abs(x).max(initial=0.0) for x in gram)
-    det = a * (e * k - f * h) - b * (d * k - f * g) + c * (d * h - e * g)
     if not (off <= 1e-6 and np.all(det > 0)):
         raise ValueError(f"{name} is not a rigid transform: its 3x3 part is not a rotation (R·Rᵀ ≠ I or det R < 0); "
                          f"build it from kinelib's rot_x/rot_y/rot_z and translate, or re-orthonormalise it")
@@ -676,14 +681,8 @@ def _pose_one(target):
     T = T.tolist()
     if not math.isfinite(sum(map(sum, T))) or T[3] != [0.0, 0.0, 0.0, 1.0]:
         return None
-    r0, r1, r2 = (row[:3] for row in T[:3])
-    dot = (lambda a, b: a[0] * b[0] + a[1] * b[1] + a[2] * b[2])  # noqa: E731
-    if max(abs(dot(r0, r0) - 1), abs(dot(r1, r1) - 1), abs(dot(r2, r2) - 1),
-           abs(dot(r0, r1)), abs(dot(r0, r2)), abs(dot(r1, r2))) > 1e-6:
-        return None
-    det = (r0[0] * (r1[1] * r2[2] - r1[2] * r2[1]) - r0[1] * (r1[0] * r2[2] - r1[2] * r2[0])
-           + r0[2] * (r1[0] * r2[1] - r1[1] * r2[0]))
-    return T if det > 0 else None
+    gram, det = _gram_det([row[:3] for row in T[:3]])
+    return T if max(map(abs, gram)) <= 1e-6 and det > 0 else None
 
 
 def _ur5_one(target, geom, lim):
